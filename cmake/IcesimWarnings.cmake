@@ -1,0 +1,24 @@
+# Project-wide compile options: warnings as errors, optional sanitizers.
+add_library(icesim_options INTERFACE)
+target_compile_options(icesim_options INTERFACE
+  -Wall -Wextra -Wpedantic -Werror -Wno-unknown-pragmas)
+if(ICESIM_SANITIZE)
+  target_compile_options(icesim_options INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(icesim_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# icesim_add_module(NAME SOURCES... DEPENDS ...): one library target per module.
+function(icesim_add_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  if(ARG_SOURCES)
+    add_library(icesim_${name} STATIC ${ARG_SOURCES})
+    target_include_directories(icesim_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+    target_link_libraries(icesim_${name} PUBLIC icesim_options ${ARG_DEPENDS})
+  else()
+    # A module without sources yet is header-only.
+    add_library(icesim_${name} INTERFACE)
+    target_include_directories(icesim_${name} INTERFACE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(icesim_${name} INTERFACE icesim_options ${ARG_DEPENDS})
+  endif()
+endfunction()
