@@ -5,7 +5,7 @@ include(GoogleTest)
 
 foreach(module core hydro ice vessel gear tools)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
-  if(test_sources)
+  if(test_sources AND (NOT module STREQUAL "tools" OR TARGET icesim))
     add_executable(${module}_tests ${test_sources})
     target_include_directories(${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${module}_tests PRIVATE GTest::gtest GTest::gtest_main)

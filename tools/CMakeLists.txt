@@ -1,6 +1,9 @@
 # The icesim command-line program. Every subcommand lives in its own file; main.cpp dispatches.
 file(GLOB ICESIM_TOOLS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER ICESIM_TOOLS_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+if(NOT ICESIM_TOOLS_SOURCES)
+  return()
+endif()
 
 # icesim_all: every module plus the command implementations, so tests can call them in-process.
 add_library(icesim_all STATIC ${ICESIM_TOOLS_SOURCES})
