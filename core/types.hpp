@@ -9,7 +9,8 @@ namespace icesim::core {
 
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
-using Quat = Eigen::Quaterniond;  // unit quaternion rotating body-frame vectors into the global frame
+using Quat =
+    Eigen::Quaterniond;  // unit quaternion rotating body-frame vectors into the global frame
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 

@@ -26,9 +26,9 @@ class WaterKinematics {
                           std::span<double> az, std::span<double> p_dyn) const = 0;
 
   virtual double water_density() const = 0;  // kg/m3
-  virtual double gravity() const = 0;         // m/s2
-  virtual double water_depth() const = 0;     // m; +infinity for deep water
-  virtual Vec3 current() const = 0;           // uniform current velocity, m/s
+  virtual double gravity() const = 0;        // m/s2
+  virtual double water_depth() const = 0;    // m; +infinity for deep water
+  virtual Vec3 current() const = 0;          // uniform current velocity, m/s
 
   // Convenience single-point forms.
   double elevation_at(double t, double x, double y) const {

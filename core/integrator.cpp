@@ -1,0 +1,284 @@
+#include "core/integrator.hpp"
+
+#include <arkode/arkode_erkstep.h>
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "core/nvector.hpp"
+
+namespace icesim::core {
+
+namespace {
+
+const std::vector<std::string> kFixed = {"euler", "heun", "rk3", "rk4"};
+const std::vector<std::string> kAll = {"euler",  "heun",    "rk3",       "rk4",
+                                       "dopri5", "verner8", "cvode_bdf", "cvode_adams"};
+
+std::string at_time(double t) {
+  std::ostringstream s;
+  s.precision(10);
+  s << t;
+  return s.str();
+}
+
+}  // namespace
+
+const std::vector<std::string>& integrator_methods() { return kAll; }
+
+bool IntegratorSettings::fixed_step() const {
+  return std::find(kFixed.begin(), kFixed.end(), method) != kFixed.end();
+}
+
+int IntegratorSettings::order() const {
+  if (method == "euler") return 1;
+  if (method == "heun") return 2;
+  if (method == "rk3") return 3;
+  if (method == "rk4") return 4;
+  if (method == "dopri5") return 5;
+  if (method == "verner8") return 8;
+  return 0;  // CVODE: variable order
+}
+
+struct Integrator::Impl {
+  SUNContext ctx = nullptr;
+  N_Vector y = nullptr;
+  void* erk = nullptr;
+  void* cvode = nullptr;
+  SUNMatrix jac = nullptr;
+  SUNLinearSolver ls = nullptr;
+  ARKodeButcherTable table = nullptr;
+  std::size_t size = 0;
+  double t = 0.0;
+  std::exception_ptr error;
+  long restarts = 0;
+  long prior_steps = 0;
+  long prior_rhs = 0;
+
+  void free_solver() {
+    if (erk) {
+      long n = 0, nfe = 0;
+      ERKStepGetNumSteps(erk, &n);
+      ERKStepGetNumRhsEvals(erk, &nfe);
+      prior_steps += n;
+      prior_rhs += nfe;
+      ERKStepFree(&erk);
+    }
+    if (cvode) {
+      long n = 0, nfe = 0;
+      CVodeGetNumSteps(cvode, &n);
+      CVodeGetNumRhsEvals(cvode, &nfe);
+      prior_steps += n;
+      prior_rhs += nfe;
+      CVodeFree(&cvode);
+    }
+    if (ls) SUNLinSolFree(ls);
+    if (jac) SUNMatDestroy(jac);
+    if (y) N_VDestroy(y);
+    erk = cvode = nullptr;
+    ls = nullptr;
+    jac = nullptr;
+    y = nullptr;
+  }
+  ~Impl() {
+    free_solver();
+    if (table) ARKodeButcherTable_Free(table);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+};
+
+namespace {
+
+void check_arkode(int flag, const char* call, double t) {
+  if (flag < 0)
+    throw RunError(std::string("integrator failed at t = ") + at_time(t) + " s: " + call +
+                   " returned " + ERKStepGetReturnFlagName(flag));
+}
+void check_cvode(int flag, const char* call, double t) {
+  if (flag < 0)
+    throw RunError(std::string("integrator failed at t = ") + at_time(t) + " s: " + call +
+                   " returned " + CVodeGetReturnFlagName(flag));
+}
+void check_ptr(const void* p, const char* call) {
+  if (!p) throw RunError(std::string("SUNDIALS ") + call + " failed (out of memory?)");
+}
+
+// Classic fourth-order Runge-Kutta and forward Euler tableaux (Butcher 2008, Table 201 / 200).
+ARKodeButcherTable make_table(const std::string& method) {
+  if (method == "rk4") {
+    const double c[4] = {0.0, 0.5, 0.5, 1.0};
+    const double A[16] = {0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 1.0, 0};
+    const double b[4] = {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0};
+    return ARKodeButcherTable_Create(4, 4, 0, const_cast<double*>(c), const_cast<double*>(A),
+                                     const_cast<double*>(b), nullptr);
+  }
+  if (method == "euler") {
+    const double c[1] = {0.0};
+    const double A[1] = {0.0};
+    const double b[1] = {1.0};
+    return ARKodeButcherTable_Create(1, 1, 0, const_cast<double*>(c), const_cast<double*>(A),
+                                     const_cast<double*>(b), nullptr);
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+Integrator::Integrator(System& system, IntegratorSettings settings)
+    : system_(system), settings_(std::move(settings)), impl_(std::make_unique<Impl>()) {
+  if (std::find(kAll.begin(), kAll.end(), settings_.method) == kAll.end())
+    throw InputError("unknown integrator method '" + settings_.method + "'");
+  if (SUNContext_Create(nullptr, &impl_->ctx) != 0) throw RunError("SUNContext_Create failed");
+  impl_->table = make_table(settings_.method);
+}
+
+Integrator::~Integrator() = default;
+
+int Integrator::rhs_callback(double t, N_Vector yv, N_Vector dv, void* user) {
+  auto* self = static_cast<Integrator*>(user);
+  Impl& m = *self->impl_;
+  try {
+    double h = self->settings_.step_s;
+    if (m.erk) ERKStepGetCurrentStep(m.erk, &h);
+    if (m.cvode) CVodeGetCurrentStep(m.cvode, &h);
+    const std::span<const double> x(nvector_data(yv), m.size);
+    const std::span<double> dx(nvector_data(dv), m.size);
+    self->system_.evaluate(t, m.t, h, x, dx);
+    return 0;
+  } catch (...) {
+    m.error = std::current_exception();
+    return -1;  // unrecoverable: the step fails and the error is rethrown
+  }
+}
+
+void Integrator::start(double t, const std::vector<double>& x) {
+  Impl& m = *impl_;
+  const bool same_size = m.y && m.size == x.size();
+  m.t = t;
+  if (same_size && m.erk) {
+    std::copy(x.begin(), x.end(), nvector_data(m.y));
+    check_arkode(ERKStepReset(m.erk, t, m.y), "ERKStepReset", t);
+    ++m.restarts;
+    return;
+  }
+  if (same_size && m.cvode) {
+    std::copy(x.begin(), x.end(), nvector_data(m.y));
+    check_cvode(CVodeReInit(m.cvode, t, m.y), "CVodeReInit", t);
+    ++m.restarts;
+    return;
+  }
+  if (m.y) ++m.restarts;
+  m.free_solver();
+  m.size = x.size();
+  m.y = make_nvector(static_cast<sunindextype>(m.size), m.ctx);
+  check_ptr(m.y, "N_Vector creation");
+  std::copy(x.begin(), x.end(), nvector_data(m.y));
+
+  const std::string& method = settings_.method;
+  if (method.rfind("cvode_", 0) == 0) {
+    m.cvode = CVodeCreate(method == "cvode_bdf" ? CV_BDF : CV_ADAMS, m.ctx);
+    check_ptr(m.cvode, "CVodeCreate");
+    check_cvode(CVodeInit(m.cvode, &Integrator::rhs_callback, t, m.y), "CVodeInit", t);
+    check_cvode(CVodeSetUserData(m.cvode, this), "CVodeSetUserData", t);
+    check_cvode(
+        CVodeSStolerances(m.cvode, settings_.relative_tolerance, settings_.absolute_tolerance),
+        "CVodeSStolerances", t);
+    check_cvode(CVodeSetMaxNumSteps(m.cvode, 100000000), "CVodeSetMaxNumSteps", t);
+    if (settings_.max_step_s > 0)
+      check_cvode(CVodeSetMaxStep(m.cvode, settings_.max_step_s), "CVodeSetMaxStep", t);
+    if (settings_.step_s > 0)
+      check_cvode(CVodeSetInitStep(m.cvode, settings_.step_s), "CVodeSetInitStep", t);
+    if (method == "cvode_bdf") {
+      const auto n = static_cast<sunindextype>(m.size);
+      m.jac = SUNDenseMatrix(n, n, m.ctx);
+      check_ptr(m.jac, "SUNDenseMatrix");
+      m.ls = SUNLinSol_Dense(m.y, m.jac, m.ctx);
+      check_ptr(m.ls, "SUNLinSol_Dense");
+      check_cvode(CVodeSetLinearSolver(m.cvode, m.ls, m.jac), "CVodeSetLinearSolver", t);
+    } else {
+      // Adams with Newton and a dense Jacobian too: robust for the small systems it is chosen for.
+      const auto n = static_cast<sunindextype>(m.size);
+      m.jac = SUNDenseMatrix(n, n, m.ctx);
+      check_ptr(m.jac, "SUNDenseMatrix");
+      m.ls = SUNLinSol_Dense(m.y, m.jac, m.ctx);
+      check_ptr(m.ls, "SUNLinSol_Dense");
+      check_cvode(CVodeSetLinearSolver(m.cvode, m.ls, m.jac), "CVodeSetLinearSolver", t);
+    }
+    return;
+  }
+
+  m.erk = ERKStepCreate(&Integrator::rhs_callback, t, m.y, m.ctx);
+  check_ptr(m.erk, "ERKStepCreate");
+  check_arkode(ERKStepSetUserData(m.erk, this), "ERKStepSetUserData", t);
+  if (m.table) {
+    check_arkode(ERKStepSetTable(m.erk, m.table), "ERKStepSetTable", t);
+  } else if (method == "heun") {
+    check_arkode(ERKStepSetTableNum(m.erk, ARKODE_HEUN_EULER_2_1_2), "ERKStepSetTableNum", t);
+  } else if (method == "rk3") {
+    check_arkode(ERKStepSetTableNum(m.erk, ARKODE_BOGACKI_SHAMPINE_4_2_3), "ERKStepSetTableNum", t);
+  } else if (method == "dopri5") {
+    check_arkode(ERKStepSetTableNum(m.erk, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum", t);
+  } else if (method == "verner8") {
+    check_arkode(ERKStepSetTableNum(m.erk, ARKODE_VERNER_8_5_6), "ERKStepSetTableNum", t);
+  }
+  check_arkode(ERKStepSetMaxNumSteps(m.erk, 100000000), "ERKStepSetMaxNumSteps", t);
+  if (settings_.fixed_step()) {
+    check_arkode(ERKStepSetFixedStep(m.erk, settings_.step_s), "ERKStepSetFixedStep", t);
+  } else {
+    check_arkode(
+        ERKStepSStolerances(m.erk, settings_.relative_tolerance, settings_.absolute_tolerance),
+        "ERKStepSStolerances", t);
+    if (settings_.max_step_s > 0)
+      check_arkode(ERKStepSetMaxStep(m.erk, settings_.max_step_s), "ERKStepSetMaxStep", t);
+    if (settings_.step_s > 0)
+      check_arkode(ERKStepSetInitStep(m.erk, settings_.step_s), "ERKStepSetInitStep", t);
+  }
+}
+
+double Integrator::step(double t_stop, std::vector<double>& x) {
+  Impl& m = *impl_;
+  double t_out = m.t;
+  int flag = 0;
+  m.error = nullptr;
+  if (m.erk) {
+    check_arkode(ERKStepSetStopTime(m.erk, t_stop), "ERKStepSetStopTime", m.t);
+    flag = ERKStepEvolve(m.erk, t_stop, m.y, &t_out, ARK_ONE_STEP);
+    if (m.error) std::rethrow_exception(m.error);
+    check_arkode(flag, "ERKStepEvolve", m.t);
+  } else {
+    check_cvode(CVodeSetStopTime(m.cvode, t_stop), "CVodeSetStopTime", m.t);
+    flag = CVode(m.cvode, t_stop, m.y, &t_out, CV_ONE_STEP);
+    if (m.error) std::rethrow_exception(m.error);
+    check_cvode(flag, "CVode", m.t);
+  }
+  m.t = t_out;
+  const double* d = nvector_data(m.y);
+  x.assign(d, d + m.size);
+  return t_out;
+}
+
+IntegratorStats Integrator::stats() const {
+  IntegratorStats s;
+  const Impl& m = *impl_;
+  long n = 0, nfe = 0;
+  if (m.erk) {
+    ERKStepGetNumSteps(m.erk, &n);
+    ERKStepGetNumRhsEvals(m.erk, &nfe);
+  } else if (m.cvode) {
+    CVodeGetNumSteps(m.cvode, &n);
+    CVodeGetNumRhsEvals(m.cvode, &nfe);
+  }
+  s.steps = m.prior_steps + n;
+  s.rhs_evaluations = m.prior_rhs + nfe;
+  s.restarts = m.restarts;
+  return s;
+}
+
+}  // namespace icesim::core

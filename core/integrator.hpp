@@ -1,0 +1,63 @@
+#pragma once
+// The one adapter between icesim and SUNDIALS. Every SUNDIALS call goes through here and every
+// return code is checked and turned into a RunError naming the call and the time.
+//
+// Methods, chosen by name in the scenario (simulation.integrator.method):
+//   fixed step (ARKODE ERKStep with a fixed step):  euler, heun, rk3, rk4
+//   adaptive (ARKODE ERKStep with error control):   dopri5, verner8
+//   adaptive implicit (CVODE):                      cvode_bdf (stiff), cvode_adams
+#include <exception>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/system.hpp"
+
+struct _generic_N_Vector;  // SUNDIALS' N_Vector, kept out of this header
+
+namespace icesim::core {
+
+struct IntegratorSettings {
+  std::string method = "rk4";
+  double step_s = 1e-3;  // fixed-step methods: the step; adaptive: initial guess (0: auto)
+  double relative_tolerance = 1e-6;
+  double absolute_tolerance = 1e-9;
+  double max_step_s = 0.0;  // adaptive: largest step (0: no limit)
+
+  bool fixed_step() const;
+  int order() const;  // theoretical order of the method
+};
+
+const std::vector<std::string>& integrator_methods();
+
+struct IntegratorStats {
+  long steps = 0;
+  long rhs_evaluations = 0;
+  long restarts = 0;
+};
+
+class Integrator {
+ public:
+  Integrator(System& system, IntegratorSettings settings);
+  ~Integrator();
+  Integrator(const Integrator&) = delete;
+  Integrator& operator=(const Integrator&) = delete;
+
+  // Starts (or restarts after an event) from time t with state x (x's size may have changed).
+  void start(double t, const std::vector<double>& x);
+  // Takes one accepted step, never past t_stop; writes the new state to x; returns the new time.
+  double step(double t_stop, std::vector<double>& x);
+
+  const IntegratorSettings& settings() const { return settings_; }
+  IntegratorStats stats() const;
+
+ private:
+  struct Impl;
+  static int rhs_callback(double t, _generic_N_Vector* y, _generic_N_Vector* ydot, void* user);
+
+  System& system_;
+  IntegratorSettings settings_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace icesim::core

@@ -1,0 +1,86 @@
+#include "tools/cli.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+#include "core/errors.hpp"
+
+namespace icesim::tools {
+
+std::string version_string() { return ICESIM_VERSION; }
+std::string git_hash() { return ICESIM_GIT_HASH; }
+
+namespace {
+
+struct Command {
+  int (*run)(const std::vector<std::string>&);
+  const char* summary;
+};
+
+const std::map<std::string, Command>& commands() {
+  static const std::map<std::string, Command> c = {
+      {"run", {command_run, "run a scenario and write DIR/results.h5"}},
+      {"check", {command_check, "validate a scenario and print it fully resolved; runs nothing"}},
+  };
+  return c;
+}
+
+void print_help() {
+  std::printf(
+      "icesim %s: time-domain simulation of ships in broken ice and waves\n\n"
+      "usage: icesim <command> [options]\n\n"
+      "commands:\n",
+      version_string().c_str());
+  for (const auto& [name, c] : commands()) std::printf("  %-10s %s\n", name.c_str(), c.summary);
+  std::printf(
+      "\n"
+      "  icesim run FILE [--out DIR] [--set key.path=value]... [--quiet]\n"
+      "  icesim check FILE [--set key.path=value]...\n\n"
+      "options:\n"
+      "  --help     this text        --version  the version and git revision\n\n"
+      "Exit status: 0 success, 2 invalid input, 1 a run that failed.\n"
+      "Scenario keys: docs/scenario.md. Results layout: docs/results.md.\n");
+}
+
+}  // namespace
+
+int run_cli(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) {
+    print_help();
+    return 2;
+  }
+  const std::string cmd = args.front();
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    print_help();
+    return 0;
+  }
+  if (cmd == "--version") {
+    std::printf("icesim %s (git %s)\n", version_string().c_str(), git_hash().c_str());
+    return 0;
+  }
+  auto it = commands().find(cmd);
+  if (it == commands().end()) {
+    std::fprintf(stderr, "icesim: unknown command '%s' (see icesim --help)\n", cmd.c_str());
+    return 2;
+  }
+  args.erase(args.begin());
+  try {
+    return it->second.run(args);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "icesim %s: %s (see icesim --help)\n", cmd.c_str(), e.message.c_str());
+    return 2;
+  } catch (const core::InputError& e) {
+    std::fprintf(stderr, "icesim: %s\n", e.what());
+    return 2;
+  } catch (const core::RunError& e) {
+    std::fprintf(stderr, "icesim: run failed: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "icesim: internal error: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace icesim::tools
