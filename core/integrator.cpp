@@ -19,8 +19,8 @@ namespace icesim::core {
 namespace {
 
 const std::vector<std::string> kFixed = {"euler", "heun", "rk3", "rk4"};
-const std::vector<std::string> kAll = {"euler",  "heun",    "rk3",       "rk4",
-                                       "dopri5", "verner8", "cvode_bdf", "cvode_adams"};
+const std::vector<std::string> kAll = {"euler",   "heun",      "rk3",       "rk4",        "dopri5",
+                                       "verner6", "fehlberg8", "cvode_bdf", "cvode_adams"};
 
 std::string at_time(double t) {
   std::ostringstream s;
@@ -43,7 +43,8 @@ int IntegratorSettings::order() const {
   if (method == "rk3") return 3;
   if (method == "rk4") return 4;
   if (method == "dopri5") return 5;
-  if (method == "verner8") return 8;
+  if (method == "verner6") return 6;
+  if (method == "fehlberg8") return 8;
   return 0;  // CVODE: variable order
 }
 
@@ -96,29 +97,30 @@ struct Integrator::Impl {
 
 namespace {
 
+// SUNDIALS' own error text, captured instead of printed, for the RunError message.
+thread_local std::string last_sundials_message;
+void capture_error(int, const char* module, const char* function, char* msg, void*) {
+  last_sundials_message = std::string(module) + "::" + function + ": " + msg;
+}
+
 void check_arkode(int flag, const char* call, double t) {
   if (flag < 0)
     throw RunError(std::string("integrator failed at t = ") + at_time(t) + " s: " + call +
-                   " returned " + ERKStepGetReturnFlagName(flag));
+                   " returned " + ERKStepGetReturnFlagName(flag) +
+                   (last_sundials_message.empty() ? "" : " (" + last_sundials_message + ")"));
 }
 void check_cvode(int flag, const char* call, double t) {
   if (flag < 0)
     throw RunError(std::string("integrator failed at t = ") + at_time(t) + " s: " + call +
-                   " returned " + CVodeGetReturnFlagName(flag));
+                   " returned " + CVodeGetReturnFlagName(flag) +
+                   (last_sundials_message.empty() ? "" : " (" + last_sundials_message + ")"));
 }
 void check_ptr(const void* p, const char* call) {
   if (!p) throw RunError(std::string("SUNDIALS ") + call + " failed (out of memory?)");
 }
 
-// Classic fourth-order Runge-Kutta and forward Euler tableaux (Butcher 2008, Table 201 / 200).
+// Forward Euler tableau (Butcher 2008, section 20).
 ARKodeButcherTable make_table(const std::string& method) {
-  if (method == "rk4") {
-    const double c[4] = {0.0, 0.5, 0.5, 1.0};
-    const double A[16] = {0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 1.0, 0};
-    const double b[4] = {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0};
-    return ARKodeButcherTable_Create(4, 4, 0, const_cast<double*>(c), const_cast<double*>(A),
-                                     const_cast<double*>(b), nullptr);
-  }
   if (method == "euler") {
     const double c[1] = {0.0};
     const double A[1] = {0.0};
@@ -186,6 +188,7 @@ void Integrator::start(double t, const std::vector<double>& x) {
     m.cvode = CVodeCreate(method == "cvode_bdf" ? CV_BDF : CV_ADAMS, m.ctx);
     check_ptr(m.cvode, "CVodeCreate");
     check_cvode(CVodeInit(m.cvode, &Integrator::rhs_callback, t, m.y), "CVodeInit", t);
+    check_cvode(CVodeSetErrHandlerFn(m.cvode, capture_error, nullptr), "CVodeSetErrHandlerFn", t);
     check_cvode(CVodeSetUserData(m.cvode, this), "CVodeSetUserData", t);
     check_cvode(
         CVodeSStolerances(m.cvode, settings_.relative_tolerance, settings_.absolute_tolerance),
@@ -216,17 +219,26 @@ void Integrator::start(double t, const std::vector<double>& x) {
 
   m.erk = ERKStepCreate(&Integrator::rhs_callback, t, m.y, m.ctx);
   check_ptr(m.erk, "ERKStepCreate");
+  check_arkode(ERKStepSetErrHandlerFn(m.erk, capture_error, nullptr), "ERKStepSetErrHandlerFn", t);
   check_arkode(ERKStepSetUserData(m.erk, this), "ERKStepSetUserData", t);
   if (m.table) {
     check_arkode(ERKStepSetTable(m.erk, m.table), "ERKStepSetTable", t);
   } else if (method == "heun") {
     check_arkode(ERKStepSetTableNum(m.erk, ARKODE_HEUN_EULER_2_1_2), "ERKStepSetTableNum", t);
+  } else if (method == "rk4") {
+    // Zonneveld's 4(3) pair: its fourth-order solution is the classic Runge-Kutta method
+    // (Butcher 2008, eq. 235d); the fifth stage only feeds the unused embedding. A tableau built
+    // with ARKodeButcherTable_Create gave third-order results with the Debian SUNDIALS 6.4
+    // library (see tests/core/test_integrator.cpp), so the library's own table is used.
+    check_arkode(ERKStepSetTableNum(m.erk, ARKODE_ZONNEVELD_5_3_4), "ERKStepSetTableNum", t);
   } else if (method == "rk3") {
     check_arkode(ERKStepSetTableNum(m.erk, ARKODE_BOGACKI_SHAMPINE_4_2_3), "ERKStepSetTableNum", t);
   } else if (method == "dopri5") {
     check_arkode(ERKStepSetTableNum(m.erk, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum", t);
-  } else if (method == "verner8") {
+  } else if (method == "verner6") {
     check_arkode(ERKStepSetTableNum(m.erk, ARKODE_VERNER_8_5_6), "ERKStepSetTableNum", t);
+  } else if (method == "fehlberg8") {
+    check_arkode(ERKStepSetTableNum(m.erk, ARKODE_FEHLBERG_13_7_8), "ERKStepSetTableNum", t);
   }
   check_arkode(ERKStepSetMaxNumSteps(m.erk, 100000000), "ERKStepSetMaxNumSteps", t);
   if (settings_.fixed_step()) {
@@ -247,6 +259,7 @@ double Integrator::step(double t_stop, std::vector<double>& x) {
   double t_out = m.t;
   int flag = 0;
   m.error = nullptr;
+  last_sundials_message.clear();
   if (m.erk) {
     check_arkode(ERKStepSetStopTime(m.erk, t_stop), "ERKStepSetStopTime", m.t);
     flag = ERKStepEvolve(m.erk, t_stop, m.y, &t_out, ARK_ONE_STEP);

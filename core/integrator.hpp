@@ -4,7 +4,7 @@
 //
 // Methods, chosen by name in the scenario (simulation.integrator.method):
 //   fixed step (ARKODE ERKStep with a fixed step):  euler, heun, rk3, rk4
-//   adaptive (ARKODE ERKStep with error control):   dopri5, verner8
+//   adaptive (ARKODE ERKStep with error control):   dopri5 (order 5), verner6, fehlberg8
 //   adaptive implicit (CVODE):                      cvode_bdf (stiff), cvode_adams
 #include <exception>
 #include <memory>

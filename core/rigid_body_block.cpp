@@ -118,11 +118,12 @@ void RigidBodyBlock::derivatives(const StepContext& c, ConstStateView x, StateVi
 }
 
 EventResult RigidBodyBlock::after_step(const StepContext&, StateBuffer& x) {
-  // Renormalise the quaternion when it has drifted noticeably; the Baumgarte term keeps the drift
-  // small, so this rarely restarts the integrator.
+  // The rates use q / |q|, so the norm has no effect on the motion; renormalising only keeps the
+  // numbers tidy. It restarts the integrator, so it happens only past 1e-6 (the Baumgarte term in
+  // rigid_body_rates keeps the drift far below that for adaptive runs).
   std::vector<double>& q = x[orientation_];
   const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  if (std::abs(n - 1.0) < 1e-9) return {};
+  if (std::abs(n - 1.0) < 1e-6) return {};
   for (double& v : q) v /= n;
   EventResult r;
   r.state_changed = true;
