@@ -203,6 +203,18 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string dir = std::filesystem::path(path).parent_path().string();
+  // A pointer file holds only `use: other.yaml` (scenarios/quickstart.yaml is one).
+  try {
+    const YAML::Node doc = YAML::Load(ss.str());
+    if (doc.IsMap() && doc.size() == 1 && doc["use"] && doc["use"].IsScalar()) {
+      const std::string target =
+          (std::filesystem::path(dir) / doc["use"].Scalar()).lexically_normal().string();
+      if (target == path) throw InputError(path + ": 'use' points at itself");
+      return load_scenario(target, overrides, registry);
+    }
+  } catch (const YAML::Exception&) {
+    // Reported with its location by load_scenario_text below.
+  }
   return load_scenario_text(ss.str(), path, overrides, registry, dir);
 }
 
