@@ -58,7 +58,8 @@ WaveSpectrum::WaveSpectrum(const WaveSpectrumParams& p) {
   if (p.period_kind == PeriodKind::zero_crossing) tp = p.period_s / tz_over_tp(gamma_);
   if (p.period_kind == PeriodKind::mean) tp = p.period_s / t1_over_tp(gamma_);
   omega_p_ = 2.0 * std::numbers::pi / tp;
-  a_gamma_ = 1.0 - 0.287 * std::log(gamma_);  // DNV-RP-C205 sec. 3.5.5
+  norm_ = gamma_ == 1.0 ? 1.0 : 1.0 - 0.287 * std::log(gamma_);  // A_gamma, DNV-RP-C205 sec. 3.5.5
+  if (p.normalise_hs) norm_ *= hs_ * hs_ / 16.0 / moment(0);     // m0 = Hs^2/16 exactly
 }
 
 double WaveSpectrum::peak_period_s() const { return 2.0 * std::numbers::pi / omega_p_; }
@@ -68,11 +69,12 @@ double WaveSpectrum::density(double w) const {
   const double x = w / omega_p_;
   const double x4 = x * x * x * x;
   // Pierson-Moskowitz shape, DNV-RP-C205 sec. 3.5.5.
-  const double pm = (5.0 / 16.0) * hs_ * hs_ * (1.0 / (omega_p_ * x4 * x)) * std::exp(-1.25 / x4);
+  const double pm =
+      norm_ * (5.0 / 16.0) * hs_ * hs_ * (1.0 / (omega_p_ * x4 * x)) * std::exp(-1.25 / x4);
   if (gamma_ == 1.0) return pm;
   const double sigma = w <= omega_p_ ? 0.07 : 0.09;  // DNV-RP-C205 sec. 3.5.5
   const double d = (w - omega_p_) / (sigma * omega_p_);
-  return a_gamma_ * pm * std::pow(gamma_, std::exp(-0.5 * d * d));  // DNV-RP-C205 sec. 3.5.5
+  return pm * std::pow(gamma_, std::exp(-0.5 * d * d));  // DNV-RP-C205 sec. 3.5.5
 }
 
 double WaveSpectrum::moment(int n) const {
@@ -95,9 +97,7 @@ double WaveSpectrum::moment(int n) const {
     term_coef *= -1.25 / (j + 1);
   }
   // Back to omega: S dw w^n = A (5/16) Hs^2 omega_p^n x^(n-5) exp(..) dx (DNV-RP-C205 sec. 3.5.5);
-  // A_gamma multiplies only when gamma != 1 (density() applies it the same way).
-  const double a_tail = gamma_ == 1.0 ? 1.0 : a_gamma_;
-  const double tail = a_tail * (5.0 / 16.0) * hs_ * hs_ * std::pow(omega_p_, n) * 0.25 * series;
+  const double tail = norm_ * (5.0 / 16.0) * hs_ * hs_ * std::pow(omega_p_, n) * 0.25 * series;
   return body + tail;
 }
 

@@ -15,6 +15,9 @@ struct WaveSpectrumParams {
   PeriodKind period_kind = PeriodKind::peak;
   double period_s = 10.0;  // the value of Tp, Tz or T1, whichever period_kind says
   double gamma = 3.3;      // peak enhancement; ignored (forced 1) for PM
+  // DNV's A_gamma = 1 - 0.287 ln gamma is a fit: int S = Hs^2/16 only to +0.3 % .. -1.8 % for
+  // gamma in [1, 7] (-1.75 % at gamma = 7). true rescales the spectrum so that m0 = Hs^2/16.
+  bool normalise_hs = false;  // waves.normalise_hs
 
   // Throws core::InputError naming the key (waves.hs, waves.tp|tz|t1, waves.gamma).
   void validate() const;
@@ -51,7 +54,7 @@ class WaveSpectrum {
   double hs_;
   double gamma_;
   double omega_p_;
-  double a_gamma_;
+  double norm_;  // A_gamma (1 for PM), times the optional renormalisation to Hs
 };
 
 }  // namespace icesim::hydro
