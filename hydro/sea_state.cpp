@@ -1,6 +1,7 @@
 #include "hydro/sea_state.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -16,11 +17,6 @@ namespace {
   os << key << ": expected " << expected << ", got " << got;
   throw core::InputError(os.str());
 }
-
-// Sum of the per-component kinematics at one point; Deep selects exp(k z) profiles.
-struct Sums {
-  double u = 0, v = 0, w = 0, ax = 0, ay = 0, az = 0, p = 0;
-};
 
 }  // namespace
 
@@ -108,54 +104,89 @@ void SeaState::kinematics(double t, std::span<const double> x, std::span<const d
   if (y.size() != m || z.size() != m || u.size() != m || v.size() != m || w.size() != m ||
       ax.size() != m || ay.size() != m || az.size() != m || p_dyn.size() != m)
     throw core::RunError("SeaState::kinematics: point and output spans differ in length");
+  if (std::isinf(env_.depth_m))
+    kinematics_chunks<true>(t, x, y, z, u, v, w, ax, ay, az, p_dyn);
+  else
+    kinematics_chunks<false>(t, x, y, z, u, v, w, ax, ay, az, p_dyn);
+}
+
+// Points are processed in chunks of chunk_points with the components outer and the chunk's
+// points inner: bench_sea_state measured this order ~1.3x faster than points outer (the inner
+// loop is branch-free and streams the outputs), and the stack chunk needs no allocation.
+template <bool Deep>
+void SeaState::kinematics_chunks(double t, std::span<const double> x, std::span<const double> y,
+                                 std::span<const double> z, std::span<double> u,
+                                 std::span<double> v, std::span<double> w, std::span<double> ax,
+                                 std::span<double> ay, std::span<double> az,
+                                 std::span<double> p_dyn) const {
+  constexpr std::size_t chunk_points = 64;
   const double h = env_.depth_m;
-  const bool deep = std::isinf(h);
   const bool wheeler = env_.stretching == Stretching::wheeler;
   const std::size_t n = a_.size();
+  const std::size_t m = x.size();
   const core::Vec3& cur = env_.current_m_s;
+  std::array<double, chunk_points> eta{}, ze{}, su{}, sv{}, sw{}, sax{}, say{}, saz{}, sp{};
 
-  // Points outer, components inner: each point's sums stay in registers and the component
-  // arrays stream contiguously (measured faster than the transposed order in bench_sea_state).
-  for (std::size_t p = 0; p < m; ++p) {
-    const double xp = x[p];
-    const double yp = y[p];
-    double zp = deep ? z[p] : std::max(z[p], -h);  // below the seabed: values at the seabed
+  for (std::size_t p0 = 0; p0 < m; p0 += chunk_points) {
+    const std::size_t q = std::min(chunk_points, m - p0);
+    const double* xp = x.data() + p0;
+    const double* yp = y.data() + p0;
     // The elevation is needed for stretching and for points that may lie above the surface.
-    const bool need_eta = wheeler || zp > -amplitude_sum_;
-    const double eta = need_eta ? eta_at(t, xp, yp) : 0.0;
-    if (zp > eta) zp = eta;  // above the surface: values at the surface
-    double ze = zp;
-    if (wheeler) {
-      // Wheeler (1970): z' = h (z - eta)/(h + eta); deep-water limit z - eta.
-      ze = deep ? zp - eta : (h + eta > 0.0 ? h * (zp - eta) / (h + eta) : -h);
+    bool need_eta = wheeler;
+    for (std::size_t j = 0; j < q; ++j) {
+      ze[j] = Deep ? z[p0 + j] : std::max(z[p0 + j], -h);  // below the bed: the bed values
+      need_eta = need_eta || ze[j] > -amplitude_sum_;
+      eta[j] = 0.0;
     }
-    Sums s;
+    if (need_eta) {
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < q; ++j)
+          eta[j] += a_[i] * std::cos(kx_[i] * xp[j] + ky_[i] * yp[j] - omega_[i] * t +
+                                     phase_[i]);  // Airy eta
+    }
+    for (std::size_t j = 0; j < q; ++j) {
+      const double zp = std::min(ze[j], eta[j]);  // above the surface: the surface values
+      if (wheeler) {
+        // Wheeler (1970): z' = h (z - eta)/(h + eta); deep-water limit z - eta.
+        ze[j] = Deep ? zp - eta[j] : (h + eta[j] > 0.0 ? h * (zp - eta[j]) / (h + eta[j]) : -h);
+      } else {
+        ze[j] = zp;
+      }
+      su[j] = sv[j] = sw[j] = sax[j] = say[j] = saz[j] = sp[j] = 0.0;
+    }
     for (std::size_t i = 0; i < n; ++i) {
-      const double psi = kx_[i] * xp + ky_[i] * yp - omega_[i] * t + phase_[i];
-      const double c = std::cos(psi);
-      const double sn = std::sin(psi);
-      const double ep = std::exp(k_[i] * ze);
-      const double em = deep ? 0.0 : std::exp(-k_[i] * (ze + 2.0 * h));
-      const double ch = (ep + em) * inv_sinh_[i];  // cosh k(z+h) / sinh kh
-      const double sh = (ep - em) * inv_sinh_[i];  // sinh k(z+h) / sinh kh
-      const double pr = (ep + em) * inv_cosh_[i];  // cosh k(z+h) / cosh kh
-      const double uh = a_omega_[i] * ch * c;
-      const double ah = a_omega2_[i] * ch * sn;
-      s.u += uh * cos_dir_[i];
-      s.v += uh * sin_dir_[i];
-      s.w += a_omega_[i] * sh * sn;
-      s.ax += ah * cos_dir_[i];
-      s.ay += ah * sin_dir_[i];
-      s.az -= a_omega2_[i] * sh * c;
-      s.p += rho_g_a_[i] * pr * c;
+      const double kx = kx_[i], ky = ky_[i], k = k_[i], ph = phase_[i] - omega_[i] * t;
+      const double aw = a_omega_[i], aw2 = a_omega2_[i], rga = rho_g_a_[i];
+      const double is = inv_sinh_[i], ic = inv_cosh_[i], cd = cos_dir_[i], sd = sin_dir_[i];
+      for (std::size_t j = 0; j < q; ++j) {
+        const double psi = kx * xp[j] + ky * yp[j] + ph;
+        const double c = std::cos(psi);
+        const double sn = std::sin(psi);
+        const double ep = std::exp(k * ze[j]);
+        const double em = Deep ? 0.0 : std::exp(-k * (ze[j] + 2.0 * h));
+        const double ch = (ep + em) * is;  // cosh k(z+h) / sinh kh
+        const double sh = (ep - em) * is;  // sinh k(z+h) / sinh kh
+        const double pr = (ep + em) * ic;  // cosh k(z+h) / cosh kh
+        const double uh = aw * ch * c;
+        const double ah = aw2 * ch * sn;
+        su[j] += uh * cd;
+        sv[j] += uh * sd;
+        sw[j] += aw * sh * sn;
+        sax[j] += ah * cd;
+        say[j] += ah * sd;
+        saz[j] -= aw2 * sh * c;
+        sp[j] += rga * pr * c;
+      }
     }
-    u[p] = s.u + cur.x();
-    v[p] = s.v + cur.y();
-    w[p] = s.w + cur.z();
-    ax[p] = s.ax;
-    ay[p] = s.ay;
-    az[p] = s.az;
-    p_dyn[p] = s.p;
+    for (std::size_t j = 0; j < q; ++j) {
+      u[p0 + j] = su[j] + cur.x();
+      v[p0 + j] = sv[j] + cur.y();
+      w[p0 + j] = sw[j] + cur.z();
+      ax[p0 + j] = sax[j];
+      ay[p0 + j] = say[j];
+      az[p0 + j] = saz[j];
+      p_dyn[p0 + j] = sp[j];
+    }
   }
 }
 

@@ -81,6 +81,11 @@ class SeaState final : public core::WaterKinematics {
  private:
   void precompute();
   double eta_at(double t, double x, double y) const;
+  template <bool Deep>
+  void kinematics_chunks(double t, std::span<const double> x, std::span<const double> y,
+                         std::span<const double> z, std::span<double> u, std::span<double> v,
+                         std::span<double> w, std::span<double> ax, std::span<double> ay,
+                         std::span<double> az, std::span<double> p_dyn) const;
 
   SeaEnvironment env_;
   WaveComponents components_;
