@@ -56,19 +56,19 @@ WaveComponents make_realisation(const WaveSpectrum& spectrum, const RealisationP
   const double w_hi = p.omega_max_rad_s > 0.0 ? p.omega_max_rad_s : 4.0 * wp;
   if (!(w_hi > w_lo)) fail("waves.omega_max", "a value above waves.omega_min", w_hi);
 
-  // Lattice delta = 2 pi / T_r (see the header for why the repeat period is T_r).
-  const double delta = 2.0 * std::numbers::pi / p.duration_s;
+  // Lattice delta = 2 pi / T_r (see the header for why the repeat period is T_r). T_r is the
+  // duration, lengthened if needed so that every bin holds at least 4 lattice cells (short runs
+  // with many components); a longer period still never repeats within the run.
+  const double t_min =
+      2.0 * std::numbers::pi * 4.0 * static_cast<double>(p.components) / (w_hi - w_lo);
+  const double repeat_period = std::max(p.duration_s, t_min);
+  const double delta = 2.0 * std::numbers::pi / repeat_period;
   const auto n_lo = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(w_lo / delta)));
   const auto n_hi = static_cast<std::int64_t>(std::floor(w_hi / delta));
   const std::int64_t cells = n_hi - n_lo + 1;
   const auto n = static_cast<std::int64_t>(p.components);
-  if (cells < n) {
-    std::ostringstream os;
-    os << "waves.components: " << n << " components need at least as many distinct frequencies "
-       << "2 pi k / duration in [" << w_lo << ", " << w_hi << "] rad/s, there are " << cells
-       << " (lengthen the duration or use fewer components)";
-    throw core::InputError(os.str());
-  }
+  if (cells < n)  // cannot happen: T_r gives >= 4 N - 1 cells; kept as a guard
+    throw core::RunError("make_realisation: fewer frequency cells than components");
 
   std::mt19937_64 rng(p.seed);
   WaveComponents c;
@@ -93,9 +93,11 @@ WaveComponents make_realisation(const WaveSpectrum& spectrum, const RealisationP
     c.phase_rad[i] = 2.0 * std::numbers::pi * unit_uniform(rng());
 
   // Enforce gcd(n_i) = 1 (fundamental period exactly T_r): if needed, move one component within
-  // its bin to an index coprime with the gcd of the others. Almost never triggers for N >= 2.
-  std::int64_t g_all = 0;
-  for (auto idx : c.lattice_index) g_all = std::gcd(g_all, idx);
+  // its bin to an index coprime with the gcd of the others (for N = 2 about 40 % of seeds
+  // need it; for large N almost none).
+  // A single component is a sinusoid and repeats after its own period whatever we do: skip it.
+  std::int64_t g_all = n == 1 ? 1 : 0;
+  for (auto idx : c.lattice_index) g_all = n == 1 ? 1 : std::gcd(g_all, idx);
   for (std::size_t i = 0; i < p.components && g_all != 1; ++i) {
     std::int64_t g_rest = 0;
     for (std::size_t j = 0; j < p.components; ++j)

@@ -313,12 +313,57 @@ TEST(Spreading, RealisationDirectionsFollowTheDistribution) {
   for (double th : lc.direction_rad) EXPECT_EQ(th, 1.0);
 }
 
+// Two components: gcd(n1, n2) > 1 for ~40 % of random pairs (1 - 6/pi^2), so over 20 seeds the
+// coprime repair runs several times; every result must be coprime and stay in its bin.
+// One component (a sinusoid) is accepted as drawn.
+TEST(Realisation, CoprimeRepairForFewComponents) {
+  const WaveSpectrum spec(spectrum_params());
+  RealisationParams rp = three_hours(0);
+  rp.components = 2;
+  const double delta = 2.0 * pi / rp.duration_s;
+  const double wp = spec.peak_frequency_rad_s();
+  const auto n_lo = static_cast<std::int64_t>(std::ceil(0.5 * wp / delta));
+  const auto n_hi = static_cast<std::int64_t>(std::floor(4.0 * wp / delta));
+  const std::int64_t mid = n_lo + (n_hi - n_lo + 1) / 2;
+  int repaired = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    rp.seed = seed;
+    const WaveComponents c = make_realisation(spec, rp, inf, g);
+    EXPECT_EQ(std::gcd(c.lattice_index[0], c.lattice_index[1]), 1) << seed;
+    EXPECT_GE(c.lattice_index[0], n_lo);
+    EXPECT_LT(c.lattice_index[0], mid);
+    EXPECT_GE(c.lattice_index[1], mid);
+    EXPECT_LE(c.lattice_index[1], n_hi);
+    // Replay the raw draw of component 0 to see whether the repair moved it.
+    std::mt19937_64 rng(seed);
+    const auto drawn0 =
+        n_lo + static_cast<std::int64_t>(unit_uniform(rng()) * static_cast<double>(mid - n_lo));
+    if (drawn0 != c.lattice_index[0]) ++repaired;
+  }
+  EXPECT_GT(repaired, 0);
+  rp.components = 1;
+  EXPECT_EQ(make_realisation(spec, rp, inf, g).size(), 1u);
+}
+
 TEST(Realisation, ValidationNamesTheKey) {
   const WaveSpectrum spec(spectrum_params());
   RealisationParams rp = three_hours(1);
-  rp.components = 5000;
-  rp.duration_s = 600.0;  // only ~560 distinct frequencies fit in the band
+  // A short run with many components: the repeat period is lengthened to give 4 lattice cells
+  // per bin, T_r = 8 pi N / band, still longer than the run.
+  rp.components = 500;
+  rp.duration_s = 300.0;
+  {
+    const WaveComponents c = make_realisation(spec, rp, inf, g);
+    const double band = 3.5 * spec.peak_frequency_rad_s();
+    const double t_r = 2.0 * pi / c.frequency_step_rad_s;
+    EXPECT_NEAR(t_r, 8.0 * pi * 500.0 / band, 1e-9 * t_r);
+    EXPECT_GT(t_r, rp.duration_s);
+    std::int64_t gcd_all = 0;
+    for (auto idx : c.lattice_index) gcd_all = std::gcd(gcd_all, idx);
+    EXPECT_EQ(gcd_all, 1);
+  }
   try {
+    rp.components = 0;
     (void)make_realisation(spec, rp, inf, g);
     ADD_FAILURE() << "expected an InputError";
   } catch (const icesim::core::InputError& e) {
