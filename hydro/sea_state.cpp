@@ -111,15 +111,15 @@ void SeaState::kinematics(double t, std::span<const double> x, std::span<const d
 }
 
 // Points are processed in chunks of chunk_points with the components outer and the chunk's
-// points inner: bench_sea_state measured this order ~1.3x faster than points outer (the inner
-// loop is branch-free and streams the outputs), and the stack chunk needs no allocation.
+// points inner: bench_sea_state measured this order ~1.3x faster than points outer (busy shared
+// machine, so roughly), the inner loop is branch-free, and the stack chunk needs no allocation.
 template <bool Deep>
 void SeaState::kinematics_chunks(double t, std::span<const double> x, std::span<const double> y,
                                  std::span<const double> z, std::span<double> u,
                                  std::span<double> v, std::span<double> w, std::span<double> ax,
                                  std::span<double> ay, std::span<double> az,
                                  std::span<double> p_dyn) const {
-  constexpr std::size_t chunk_points = 64;
+  constexpr std::size_t chunk_points = 256;
   const double h = env_.depth_m;
   const bool wheeler = env_.stretching == Stretching::wheeler;
   const std::size_t n = a_.size();
