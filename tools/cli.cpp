@@ -22,6 +22,7 @@ const std::map<std::string, Command>& commands() {
   static const std::map<std::string, Command> c = {
       {"run", {command_run, "run a scenario and write DIR/results.h5"}},
       {"check", {command_check, "validate a scenario and print it fully resolved; runs nothing"}},
+      {"waves", {command_waves, "synthesise a JONSWAP/PM wave elevation series (HDF5 or CSV)"}},
   };
   return c;
 }
@@ -36,7 +37,9 @@ void print_help() {
   std::printf(
       "\n"
       "  icesim run FILE [--out DIR] [--set key.path=value]... [--quiet]\n"
-      "  icesim check FILE [--set key.path=value]...\n\n"
+      "  icesim check FILE [--set key.path=value]...\n"
+      "  icesim waves --spectrum jonswap|pm --hs H (--tp T | --tz T | --t1 T) [--gamma G]\n"
+      "               [--duration S] [--dt S] [--seed N] [--depth H] [--components N] [--out FILE]\n\n"
       "options:\n"
       "  --help     this text        --version  the version and git revision\n\n"
       "Exit status: 0 success, 2 invalid input, 1 a run that failed.\n"

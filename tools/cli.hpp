@@ -13,6 +13,7 @@ int run_cli(int argc, char** argv);
 // Subcommands: args exclude the program and subcommand names.
 int command_run(const std::vector<std::string>& args);
 int command_check(const std::vector<std::string>& args);
+int command_waves(const std::vector<std::string>& args);
 
 // The registry of every block type of every module.
 const core::BlockRegistry& block_catalog();
