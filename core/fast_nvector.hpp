@@ -1,0 +1,70 @@
+#pragma once
+// A serial N_Vector for SUNDIALS 6.4 compiled with icesim's own flags.
+//
+// Why: the Debian SUNDIALS 6.4 libraries are built without optimisation, so their serial vector
+// costs ~18 ns per state per step (DESIGN.md, Scale). This vector supplies every operation of the
+// SUNDIALS N_Vector API (standard, fused, vector-array and local reductions) as tight loops the
+// compiler vectorises, so no operation falls back to SUNDIALS's generic loops.
+//
+// Every operation performs the same floating-point operations in the same order as
+// N_Vector_Serial with its fused operations enabled (SUNDIALS 6.4.1, src/nvector/serial), so an
+// integrator gives bit-identical results with either vector. Sums (dot products, norms) are
+// therefore accumulated sequentially; element-wise work and the max/min searches are vectorised.
+//
+// The vector's data is one contiguous array of doubles, either owned (allocated 64-byte aligned)
+// or wrapping caller memory that must outlive the vector. N_VGetVectorID gives
+// SUNDIALS_NVEC_CUSTOM.
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_nvector.h>
+
+#include <span>
+
+namespace icesim::core {
+
+// A new vector of `length` doubles owned by the vector (contents uninitialised, like
+// N_VNew_Serial). Throws core::InputError for a negative length and core::RunError if memory or
+// the SUNDIALS vector cannot be allocated. Free with N_VDestroy (or hold it in FastNVector).
+N_Vector make_fast_nvector(sunindextype length, SUNContext ctx);
+
+// A vector that views `data[0..length)` owned by the caller (not freed by N_VDestroy). Clones of
+// it own their data. Throws like make_fast_nvector, and core::InputError for a null `data` with
+// a positive length.
+N_Vector wrap_fast_nvector(double* data, sunindextype length, SUNContext ctx);
+
+// True if `v` is a vector made by this file (or a clone of one).
+bool is_fast_nvector(N_Vector v);
+
+// The data pointer and length of a fast vector. Throw core::RunError if `v` is not one.
+double* fast_nvector_data(N_Vector v);
+sunindextype fast_nvector_length(N_Vector v);
+
+// Owns one fast vector (N_VDestroy on destruction). Move-only.
+class FastNVector {
+ public:
+  FastNVector() = default;
+  FastNVector(sunindextype length, SUNContext ctx);
+  // Wraps caller memory (see wrap_fast_nvector).
+  static FastNVector wrap(double* data, sunindextype length, SUNContext ctx);
+  // Takes ownership of an existing fast vector; throws core::RunError if it is not one.
+  static FastNVector adopt(N_Vector v);
+
+  FastNVector(const FastNVector&) = delete;
+  FastNVector& operator=(const FastNVector&) = delete;
+  FastNVector(FastNVector&& other) noexcept;
+  FastNVector& operator=(FastNVector&& other) noexcept;
+  ~FastNVector();
+
+  N_Vector get() const { return v_; }
+  operator N_Vector() const { return v_; }  // NOLINT: implicit use in SUNDIALS calls is the point
+  double* data() const;
+  sunindextype size() const;
+  std::span<double> span() const;
+  // Gives up ownership; the caller must N_VDestroy the result.
+  N_Vector release();
+
+ private:
+  explicit FastNVector(N_Vector v) : v_(v) {}
+  N_Vector v_ = nullptr;
+};
+
+}  // namespace icesim::core
