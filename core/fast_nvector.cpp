@@ -1,11 +1,13 @@
 #include "core/fast_nvector.hpp"
 
+#include <nvector/nvector_serial.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <new>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -40,11 +42,19 @@ using Index = sunindextype;
 constexpr Index kChunk = 512;
 constexpr std::size_t kAlignment = 64;
 
+// The first three fields repeat N_VectorContent_Serial's layout, so that code reaching a vector
+// reported as serial (FastNVectorId::kSerial) through the NV_DATA_S / NV_LENGTH_S macros still
+// finds the right fields. Allocated with calloc, freed with free, for the same reason.
 struct Content {
-  Index length = 0;
-  double* data = nullptr;   // what the vector currently reads and writes
-  double* owned = nullptr;  // buffer we allocated (freed on destroy), or null when wrapping
+  Index length;
+  booleantype own_data;  // always SUNFALSE: only op_destroy frees `owned`
+  double* data;          // what the vector currently reads and writes
+  double* owned;         // buffer we allocated (freed on destroy), or null when wrapping
 };
+static_assert(std::is_standard_layout_v<Content>);
+static_assert(offsetof(Content, length) == offsetof(_N_VectorContent_Serial, length));
+static_assert(offsetof(Content, own_data) == offsetof(_N_VectorContent_Serial, own_data));
+static_assert(offsetof(Content, data) == offsetof(_N_VectorContent_Serial, data));
 
 Content* content(N_Vector v) { return static_cast<Content*>(v->content); }
 double* dat(N_Vector v) { return content(v)->data; }
@@ -292,29 +302,37 @@ double l1norm_raw(const double* x, Index n) {
 // ---------------------------------------------------------------- vector construction
 
 N_Vector_ID op_get_id(N_Vector) { return SUNDIALS_NVEC_CUSTOM; }
-void op_destroy(N_Vector v);
-N_Vector op_clone_empty(N_Vector w);
-N_Vector op_clone(N_Vector w);
-void set_ops(N_Vector_Ops ops);
+N_Vector_ID op_get_id_serial(N_Vector) { return SUNDIALS_NVEC_SERIAL; }
+void set_ops(N_Vector_Ops ops, FastNVectorId id);
 
 // A new vector; `data` is wrapped when non-null, otherwise `allocate` decides whether to own a
 // fresh buffer. Returns null on allocation failure (callers inside SUNDIALS expect that).
-N_Vector new_vector(SUNContext ctx, Index n, double* data, bool allocate_data) noexcept {
+// `like` (optional) supplies the operations table to copy, so clones keep the reported ID.
+N_Vector new_vector(SUNContext ctx, Index n, double* data, bool allocate_data, FastNVectorId id,
+                    N_Vector like) noexcept {
   N_Vector v = N_VNewEmpty(ctx);
   if (v == nullptr) return nullptr;
-  set_ops(v->ops);
-  auto* c = new (std::nothrow) Content;
+  if (like != nullptr) {
+    if (N_VCopyOps(like, v) != 0) {
+      N_VFreeEmpty(v);
+      return nullptr;
+    }
+  } else {
+    set_ops(v->ops, id);
+  }
+  auto* c = static_cast<Content*>(std::calloc(1, sizeof(Content)));
   if (c == nullptr) {
     N_VFreeEmpty(v);
     return nullptr;
   }
   c->length = n;
+  c->own_data = SUNFALSE;
   if (data != nullptr) {
     c->data = data;
   } else if (allocate_data && n > 0) {
     c->owned = allocate(n);
     if (c->owned == nullptr) {
-      delete c;
+      std::free(c);
       N_VFreeEmpty(v);
       return nullptr;
     }
@@ -326,12 +344,12 @@ N_Vector new_vector(SUNContext ctx, Index n, double* data, bool allocate_data) n
 
 N_Vector op_clone_empty(N_Vector w) {
   if (w == nullptr) return nullptr;
-  return new_vector(w->sunctx, len(w), nullptr, false);
+  return new_vector(w->sunctx, len(w), nullptr, false, FastNVectorId::kCustom, w);
 }
 
 N_Vector op_clone(N_Vector w) {
   if (w == nullptr) return nullptr;
-  return new_vector(w->sunctx, len(w), nullptr, true);
+  return new_vector(w->sunctx, len(w), nullptr, true, FastNVectorId::kCustom, w);
 }
 
 void op_destroy(N_Vector v) {
@@ -339,7 +357,7 @@ void op_destroy(N_Vector v) {
   if (v->content != nullptr) {
     Content* c = content(v);
     std::free(c->owned);
-    delete c;
+    std::free(c);
     v->content = nullptr;
   }
   N_VFreeEmpty(v);
@@ -647,9 +665,9 @@ void op_print_file(N_Vector x, FILE* f) {
 
 void op_print(N_Vector x) { op_print_file(x, stdout); }
 
-void set_ops(N_Vector_Ops ops) {
+void set_ops(N_Vector_Ops ops, FastNVectorId id) {
   // constructors, destructors, utilities
-  ops->nvgetvectorid = op_get_id;
+  ops->nvgetvectorid = id == FastNVectorId::kSerial ? op_get_id_serial : op_get_id;
   ops->nvclone = op_clone;
   ops->nvcloneempty = op_clone_empty;
   ops->nvdestroy = op_destroy;
@@ -710,13 +728,13 @@ void set_ops(N_Vector_Ops ops) {
 }
 
 N_Vector checked_new(SUNContext ctx, sunindextype length, double* data, bool allocate_data,
-                     const char* what) {
+                     FastNVectorId id, const char* what) {
   if (length < 0) {
     throw InputError(std::string(what) + ": expected a non-negative length, got " +
                      std::to_string(length));
   }
   if (ctx == nullptr) throw RunError(std::string(what) + ": null SUNContext");
-  N_Vector v = new_vector(ctx, length, data, allocate_data);
+  N_Vector v = new_vector(ctx, length, data, allocate_data, id, nullptr);
   if (v == nullptr) {
     throw RunError(std::string(what) + ": could not allocate a vector of " +
                    std::to_string(length) + " entries");
@@ -726,21 +744,21 @@ N_Vector checked_new(SUNContext ctx, sunindextype length, double* data, bool all
 
 }  // namespace
 
-N_Vector make_fast_nvector(sunindextype length, SUNContext ctx) {
-  return checked_new(ctx, length, nullptr, true, "make_fast_nvector");
+N_Vector make_fast_nvector(sunindextype length, SUNContext ctx, FastNVectorId id) {
+  return checked_new(ctx, length, nullptr, true, id, "make_fast_nvector");
 }
 
-N_Vector wrap_fast_nvector(double* data, sunindextype length, SUNContext ctx) {
+N_Vector wrap_fast_nvector(double* data, sunindextype length, SUNContext ctx, FastNVectorId id) {
   if (data == nullptr && length > 0) {
     throw InputError("wrap_fast_nvector: null data for a vector of " + std::to_string(length) +
                      " entries");
   }
-  return checked_new(ctx, length, data, false, "wrap_fast_nvector");
+  return checked_new(ctx, length, data, false, id, "wrap_fast_nvector");
 }
 
 bool is_fast_nvector(N_Vector v) {
-  return v != nullptr && v->ops != nullptr && v->ops->nvgetvectorid == op_get_id &&
-         v->content != nullptr;
+  return v != nullptr && v->ops != nullptr && v->content != nullptr &&
+         (v->ops->nvgetvectorid == op_get_id || v->ops->nvgetvectorid == op_get_id_serial);
 }
 
 double* fast_nvector_data(N_Vector v) {
@@ -755,11 +773,11 @@ sunindextype fast_nvector_length(N_Vector v) {
 
 // ---------------------------------------------------------------- FastNVector
 
-FastNVector::FastNVector(sunindextype length, SUNContext ctx)
-    : v_(make_fast_nvector(length, ctx)) {}
+FastNVector::FastNVector(sunindextype length, SUNContext ctx, FastNVectorId id)
+    : v_(make_fast_nvector(length, ctx, id)) {}
 
-FastNVector FastNVector::wrap(double* data, sunindextype length, SUNContext ctx) {
-  return FastNVector(wrap_fast_nvector(data, length, ctx));
+FastNVector FastNVector::wrap(double* data, sunindextype length, SUNContext ctx, FastNVectorId id) {
+  return FastNVector(wrap_fast_nvector(data, length, ctx, id));
 }
 
 FastNVector FastNVector::adopt(N_Vector v) {

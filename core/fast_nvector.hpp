@@ -13,7 +13,7 @@
 //
 // The vector's data is one contiguous array of doubles, either owned (allocated 64-byte aligned)
 // or wrapping caller memory that must outlive the vector. N_VGetVectorID gives
-// SUNDIALS_NVEC_CUSTOM.
+// SUNDIALS_NVEC_CUSTOM unless FastNVectorId::kSerial is asked for (see below).
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_nvector.h>
 
@@ -21,15 +21,24 @@
 
 namespace icesim::core {
 
+// What N_VGetVectorID reports. SUNDIALS 6.4's direct linear solvers (SUNLinSol_Dense, _Band,
+// _KLU, _LapackDense) and the dense/band matrix-vector products accept only vectors whose ID is
+// SERIAL, OPENMP or PTHREADS and refuse CUSTOM ones. kSerial lets those work: the vector's content
+// begins with the same fields as N_VectorContent_Serial (length, own_data, data), so even code
+// using the NV_DATA_S macros finds the data. Clones keep the ID of their template.
+enum class FastNVectorId { kCustom, kSerial };
+
 // A new vector of `length` doubles owned by the vector (contents uninitialised, like
 // N_VNew_Serial). Throws core::InputError for a negative length and core::RunError if memory or
 // the SUNDIALS vector cannot be allocated. Free with N_VDestroy (or hold it in FastNVector).
-N_Vector make_fast_nvector(sunindextype length, SUNContext ctx);
+N_Vector make_fast_nvector(sunindextype length, SUNContext ctx,
+                           FastNVectorId id = FastNVectorId::kCustom);
 
 // A vector that views `data[0..length)` owned by the caller (not freed by N_VDestroy). Clones of
 // it own their data. Throws like make_fast_nvector, and core::InputError for a null `data` with
 // a positive length.
-N_Vector wrap_fast_nvector(double* data, sunindextype length, SUNContext ctx);
+N_Vector wrap_fast_nvector(double* data, sunindextype length, SUNContext ctx,
+                           FastNVectorId id = FastNVectorId::kCustom);
 
 // True if `v` is a vector made by this file (or a clone of one).
 bool is_fast_nvector(N_Vector v);
@@ -42,9 +51,10 @@ sunindextype fast_nvector_length(N_Vector v);
 class FastNVector {
  public:
   FastNVector() = default;
-  FastNVector(sunindextype length, SUNContext ctx);
+  FastNVector(sunindextype length, SUNContext ctx, FastNVectorId id = FastNVectorId::kCustom);
   // Wraps caller memory (see wrap_fast_nvector).
-  static FastNVector wrap(double* data, sunindextype length, SUNContext ctx);
+  static FastNVector wrap(double* data, sunindextype length, SUNContext ctx,
+                          FastNVectorId id = FastNVectorId::kCustom);
   // Takes ownership of an existing fast vector; throws core::RunError if it is not one.
   static FastNVector adopt(N_Vector v);
 
