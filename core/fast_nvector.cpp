@@ -50,6 +50,7 @@ struct Content {
   booleantype own_data;  // always SUNFALSE: only op_destroy frees `owned`
   double* data;          // what the vector currently reads and writes
   double* owned;         // buffer we allocated (freed on destroy), or null when wrapping
+  bool blocked_sums;     // FastNVectorOptions::blocked_sums, inherited by clones
 };
 static_assert(std::is_standard_layout_v<Content>);
 static_assert(offsetof(Content, length) == offsetof(_N_VectorContent_Serial, length));
@@ -299,17 +300,58 @@ double l1norm_raw(const double* x, Index n) {
   return sum;
 }
 
+// Blocked sums (FastNVectorOptions::blocked_sums): 8 interleaved partial sums, lane l taking
+// entries i = l (mod 8) in index order, combined pairwise, then the tail in index order. The
+// order is fixed in the source, so every machine gives the same bits; the independent chains
+// let the additions overlap instead of waiting on one another.
+constexpr int kSumLanes = 8;
+
+template <class Term>
+double blocked_sum(Index n, Term term) {
+  double acc[kSumLanes] = {};
+  Index i = 0;
+  for (; i + kSumLanes <= n; i += kSumLanes) {
+    for (int l = 0; l < kSumLanes; ++l) acc[l] += term(i + l);
+  }
+  double sum = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
+  for (; i < n; ++i) sum += term(i);
+  return sum;
+}
+
+double dot_blocked(const double* x, const double* y, Index n) {
+  return blocked_sum(n, [x, y](Index i) { return x[i] * y[i]; });
+}
+
+double wsqrsum_blocked(const double* x, const double* w, Index n) {
+  return blocked_sum(n, [x, w](Index i) {
+    const double p = x[i] * w[i];
+    return p * p;
+  });
+}
+
+double wsqrsum_mask_blocked(const double* x, const double* w, const double* id, Index n) {
+  return blocked_sum(n, [x, w, id](Index i) {
+    const double p = x[i] * w[i];
+    return id[i] > 0.0 ? p * p : 0.0;
+  });
+}
+
+double l1norm_blocked(const double* x, Index n) {
+  return blocked_sum(n, [x](Index i) { return std::fabs(x[i]); });
+}
+
 // ---------------------------------------------------------------- vector construction
 
 N_Vector_ID op_get_id(N_Vector) { return SUNDIALS_NVEC_CUSTOM; }
 N_Vector_ID op_get_id_serial(N_Vector) { return SUNDIALS_NVEC_SERIAL; }
 void set_ops(N_Vector_Ops ops, FastNVectorId id);
+bool blocked(N_Vector v) { return content(v)->blocked_sums; }
 
 // A new vector; `data` is wrapped when non-null, otherwise `allocate` decides whether to own a
 // fresh buffer. Returns null on allocation failure (callers inside SUNDIALS expect that).
 // `like` (optional) supplies the operations table to copy, so clones keep the reported ID.
-N_Vector new_vector(SUNContext ctx, Index n, double* data, bool allocate_data, FastNVectorId id,
-                    N_Vector like) noexcept {
+N_Vector new_vector(SUNContext ctx, Index n, double* data, bool allocate_data,
+                    const FastNVectorOptions& opts, N_Vector like) noexcept {
   N_Vector v = N_VNewEmpty(ctx);
   if (v == nullptr) return nullptr;
   if (like != nullptr) {
@@ -318,7 +360,7 @@ N_Vector new_vector(SUNContext ctx, Index n, double* data, bool allocate_data, F
       return nullptr;
     }
   } else {
-    set_ops(v->ops, id);
+    set_ops(v->ops, opts.id);
   }
   auto* c = static_cast<Content*>(std::calloc(1, sizeof(Content)));
   if (c == nullptr) {
@@ -327,6 +369,7 @@ N_Vector new_vector(SUNContext ctx, Index n, double* data, bool allocate_data, F
   }
   c->length = n;
   c->own_data = SUNFALSE;
+  c->blocked_sums = like != nullptr ? blocked(like) : opts.blocked_sums;
   if (data != nullptr) {
     c->data = data;
   } else if (allocate_data && n > 0) {
@@ -344,12 +387,12 @@ N_Vector new_vector(SUNContext ctx, Index n, double* data, bool allocate_data, F
 
 N_Vector op_clone_empty(N_Vector w) {
   if (w == nullptr) return nullptr;
-  return new_vector(w->sunctx, len(w), nullptr, false, FastNVectorId::kCustom, w);
+  return new_vector(w->sunctx, len(w), nullptr, false, {}, w);
 }
 
 N_Vector op_clone(N_Vector w) {
   if (w == nullptr) return nullptr;
-  return new_vector(w->sunctx, len(w), nullptr, true, FastNVectorId::kCustom, w);
+  return new_vector(w->sunctx, len(w), nullptr, true, {}, w);
 }
 
 void op_destroy(N_Vector v) {
@@ -425,14 +468,19 @@ void op_add_const(N_Vector x, realtype b, N_Vector z) {
   ICESIM_SIMD for (Index i = 0; i < n; ++i) zd[i] = xd[i] + b;
 }
 
-realtype op_dot_prod(N_Vector x, N_Vector y) { return dot_raw(dat(x), dat(y), len(x)); }
+realtype op_dot_prod(N_Vector x, N_Vector y) {
+  return blocked(x) ? dot_blocked(dat(x), dat(y), len(x)) : dot_raw(dat(x), dat(y), len(x));
+}
 
 realtype op_max_norm(N_Vector x) { return maxnorm_raw(dat(x), len(x)); }
 
-realtype op_wsqrsum(N_Vector x, N_Vector w) { return wsqrsum_raw(dat(x), dat(w), len(x)); }
+realtype op_wsqrsum(N_Vector x, N_Vector w) {
+  return blocked(x) ? wsqrsum_blocked(dat(x), dat(w), len(x)) : wsqrsum_raw(dat(x), dat(w), len(x));
+}
 
 realtype op_wsqrsum_mask(N_Vector x, N_Vector w, N_Vector id) {
-  return wsqrsum_mask_raw(dat(x), dat(w), dat(id), len(x));
+  return blocked(x) ? wsqrsum_mask_blocked(dat(x), dat(w), dat(id), len(x))
+                    : wsqrsum_mask_raw(dat(x), dat(w), dat(id), len(x));
 }
 
 // sqrt(sum (x_i w_i)^2 / N) (SUNDIALS user guide, N_VWrmsNorm).
@@ -452,7 +500,9 @@ realtype op_min(N_Vector x) {
 // sqrt(sum (x_i w_i)^2) (N_VWL2Norm).
 realtype op_wl2_norm(N_Vector x, N_Vector w) { return sun_rsqrt(op_wsqrsum(x, w)); }
 
-realtype op_l1_norm(N_Vector x) { return l1norm_raw(dat(x), len(x)); }
+realtype op_l1_norm(N_Vector x) {
+  return blocked(x) ? l1norm_blocked(dat(x), len(x)) : l1norm_raw(dat(x), len(x));
+}
 
 // z_i = 1 if |x_i| >= c else 0 (N_VCompare).
 void op_compare(realtype c, N_Vector x, N_Vector z) {
@@ -560,6 +610,10 @@ int op_dot_prod_multi(int nvec, N_Vector x, N_Vector* Y, realtype* dotprods) {
   if (nvec < 1) return -1;
   const Index n = len(x);
   const double* xd = dat(x);
+  if (blocked(x)) {
+    for (int i = 0; i < nvec; ++i) dotprods[i] = dot_blocked(xd, dat(Y[i]), n);
+    return 0;
+  }
   int i = 0;
   for (; i + 4 <= nvec; i += 4) {
     dot4_raw(xd, dat(Y[i]), dat(Y[i + 1]), dat(Y[i + 2]), dat(Y[i + 3]), n, dotprods + i);
@@ -728,13 +782,13 @@ void set_ops(N_Vector_Ops ops, FastNVectorId id) {
 }
 
 N_Vector checked_new(SUNContext ctx, sunindextype length, double* data, bool allocate_data,
-                     FastNVectorId id, const char* what) {
+                     const FastNVectorOptions& opts, const char* what) {
   if (length < 0) {
     throw InputError(std::string(what) + ": expected a non-negative length, got " +
                      std::to_string(length));
   }
   if (ctx == nullptr) throw RunError(std::string(what) + ": null SUNContext");
-  N_Vector v = new_vector(ctx, length, data, allocate_data, id, nullptr);
+  N_Vector v = new_vector(ctx, length, data, allocate_data, opts, nullptr);
   if (v == nullptr) {
     throw RunError(std::string(what) + ": could not allocate a vector of " +
                    std::to_string(length) + " entries");
@@ -744,16 +798,17 @@ N_Vector checked_new(SUNContext ctx, sunindextype length, double* data, bool all
 
 }  // namespace
 
-N_Vector make_fast_nvector(sunindextype length, SUNContext ctx, FastNVectorId id) {
-  return checked_new(ctx, length, nullptr, true, id, "make_fast_nvector");
+N_Vector make_fast_nvector(sunindextype length, SUNContext ctx, const FastNVectorOptions& options) {
+  return checked_new(ctx, length, nullptr, true, options, "make_fast_nvector");
 }
 
-N_Vector wrap_fast_nvector(double* data, sunindextype length, SUNContext ctx, FastNVectorId id) {
+N_Vector wrap_fast_nvector(double* data, sunindextype length, SUNContext ctx,
+                           const FastNVectorOptions& options) {
   if (data == nullptr && length > 0) {
     throw InputError("wrap_fast_nvector: null data for a vector of " + std::to_string(length) +
                      " entries");
   }
-  return checked_new(ctx, length, data, false, id, "wrap_fast_nvector");
+  return checked_new(ctx, length, data, false, options, "wrap_fast_nvector");
 }
 
 bool is_fast_nvector(N_Vector v) {
@@ -773,11 +828,12 @@ sunindextype fast_nvector_length(N_Vector v) {
 
 // ---------------------------------------------------------------- FastNVector
 
-FastNVector::FastNVector(sunindextype length, SUNContext ctx, FastNVectorId id)
-    : v_(make_fast_nvector(length, ctx, id)) {}
+FastNVector::FastNVector(sunindextype length, SUNContext ctx, const FastNVectorOptions& options)
+    : v_(make_fast_nvector(length, ctx, options)) {}
 
-FastNVector FastNVector::wrap(double* data, sunindextype length, SUNContext ctx, FastNVectorId id) {
-  return FastNVector(wrap_fast_nvector(data, length, ctx, id));
+FastNVector FastNVector::wrap(double* data, sunindextype length, SUNContext ctx,
+                              const FastNVectorOptions& options) {
+  return FastNVector(wrap_fast_nvector(data, length, ctx, options));
 }
 
 FastNVector FastNVector::adopt(N_Vector v) {

@@ -9,7 +9,8 @@
 // Every operation performs the same floating-point operations in the same order as
 // N_Vector_Serial with its fused operations enabled (SUNDIALS 6.4.1, src/nvector/serial), so an
 // integrator gives bit-identical results with either vector. Sums (dot products, norms) are
-// therefore accumulated sequentially; element-wise work and the max/min searches are vectorised.
+// therefore accumulated sequentially by default (FastNVectorOptions::blocked_sums trades that
+// identity for speed); element-wise work and the max/min searches are vectorised.
 //
 // The vector's data is one contiguous array of doubles, either owned (allocated 64-byte aligned)
 // or wrapping caller memory that must outlive the vector. N_VGetVectorID gives
@@ -28,17 +29,28 @@ namespace icesim::core {
 // using the NV_DATA_S macros finds the data. Clones keep the ID of their template.
 enum class FastNVectorId { kCustom, kSerial };
 
+struct FastNVectorOptions {
+  FastNVectorId id = FastNVectorId::kCustom;
+  // false (default): sums (dot products, norms) in index order, bit-identical to
+  // N_Vector_Serial. true: sums over 8 interleaved partial sums combined pairwise, about 4x
+  // faster; the result is the same on every machine but differs from the serial vector in the
+  // last bits (|difference| <= 2 gamma_n sum |terms|, gamma_n = n u / (1 - n u), Higham, Accuracy
+  // and Stability of Numerical Algorithms, 2nd ed., eq. (4.4)). ARKODE takes a WRMS norm every
+  // step even at fixed step (its "too much accuracy" check), so this matters for ERKStep too.
+  bool blocked_sums = false;
+};
+
 // A new vector of `length` doubles owned by the vector (contents uninitialised, like
 // N_VNew_Serial). Throws core::InputError for a negative length and core::RunError if memory or
 // the SUNDIALS vector cannot be allocated. Free with N_VDestroy (or hold it in FastNVector).
 N_Vector make_fast_nvector(sunindextype length, SUNContext ctx,
-                           FastNVectorId id = FastNVectorId::kCustom);
+                           const FastNVectorOptions& options = {});
 
 // A vector that views `data[0..length)` owned by the caller (not freed by N_VDestroy). Clones of
 // it own their data. Throws like make_fast_nvector, and core::InputError for a null `data` with
 // a positive length.
 N_Vector wrap_fast_nvector(double* data, sunindextype length, SUNContext ctx,
-                           FastNVectorId id = FastNVectorId::kCustom);
+                           const FastNVectorOptions& options = {});
 
 // True if `v` is a vector made by this file (or a clone of one).
 bool is_fast_nvector(N_Vector v);
@@ -51,10 +63,10 @@ sunindextype fast_nvector_length(N_Vector v);
 class FastNVector {
  public:
   FastNVector() = default;
-  FastNVector(sunindextype length, SUNContext ctx, FastNVectorId id = FastNVectorId::kCustom);
+  FastNVector(sunindextype length, SUNContext ctx, const FastNVectorOptions& options = {});
   // Wraps caller memory (see wrap_fast_nvector).
   static FastNVector wrap(double* data, sunindextype length, SUNContext ctx,
-                          FastNVectorId id = FastNVectorId::kCustom);
+                          const FastNVectorOptions& options = {});
   // Takes ownership of an existing fast vector; throws core::RunError if it is not one.
   static FastNVector adopt(N_Vector v);
 

@@ -17,6 +17,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <algorithm>
 #include <bit>
 #include <cfloat>
 #include <cmath>
@@ -397,6 +398,68 @@ TEST_F(FastNVectorOps, InvTestConstrMaskMinQuotient) {
   EXPECT_TRUE(same_bits(N_VMinQuotient(num.s(), den.s()), N_VMinQuotient(num.f(), den.f())));
 }
 
+// Blocked sums: a different summation order, so compare with the serial result through the
+// recursive-summation error bound. Each of the two sums is within gamma_n * sum|t_i| of the exact
+// sum (Higham, Accuracy and Stability of Numerical Algorithms, 2nd ed., eq. (4.4), any order),
+// hence they are within 2 gamma_n * sum|t_i| of each other; gamma_n = n u / (1 - n u).
+double gamma_n(sunindextype n) {
+  const double u = DBL_EPSILON / 2.0;
+  return static_cast<double>(n) * u / (1.0 - static_cast<double>(n) * u);
+}
+
+TEST_F(FastNVectorOps, BlockedSumsWithinSummationErrorBound) {
+  const FastNVectorOptions blocked{.blocked_sums = true};
+  N_Vector x = make_fast_nvector(kN, ctx_, blocked);
+  N_Vector w = N_VClone(x);  // inherits blocked sums
+  N_Vector id = N_VClone(x);
+  N_Vector xs = N_VNew_Serial(kN, ctx_), ws = N_VNew_Serial(kN, ctx_),
+           ids = N_VNew_Serial(kN, ctx_);
+  double abs_dot = 0.0, abs_l1 = 0.0, sq = 0.0, sq_mask = 0.0;
+  for (sunindextype i = 0; i < kN; ++i) {
+    const double xi = uniform(rng_, -1, 1), wi = uniform(rng_, 0.1, 10);
+    const double mi = (i % 3 == 0) ? 0.0 : 1.0;
+    fast_nvector_data(x)[i] = N_VGetArrayPointer(xs)[i] = xi;
+    fast_nvector_data(w)[i] = N_VGetArrayPointer(ws)[i] = wi;
+    fast_nvector_data(id)[i] = N_VGetArrayPointer(ids)[i] = mi;
+    abs_dot += std::fabs(xi * wi);
+    abs_l1 += std::fabs(xi);
+    sq += (xi * wi) * (xi * wi);
+    sq_mask += mi * (xi * wi) * (xi * wi);
+  }
+  const double g2 = 2.0 * gamma_n(kN);
+  EXPECT_NEAR(N_VDotProd(x, w), N_VDotProd(xs, ws), g2 * abs_dot);
+  EXPECT_NEAR(N_VL1Norm(x), N_VL1Norm(xs), g2 * abs_l1);
+  EXPECT_NEAR(N_VWSqrSumLocal(x, w), N_VWSqrSumLocal(xs, ws), g2 * sq);
+  EXPECT_NEAR(N_VWSqrSumMaskLocal(x, w, id), N_VWSqrSumMaskLocal(xs, ws, ids), g2 * sq_mask);
+  // Norms: sqrt halves the relative error, plus one rounding of the division and the sqrt.
+  const double rel = g2 + 4 * DBL_EPSILON;
+  EXPECT_NEAR(N_VWrmsNorm(x, w), N_VWrmsNorm(xs, ws), rel * N_VWrmsNorm(xs, ws));
+  EXPECT_NEAR(N_VWL2Norm(x, w), N_VWL2Norm(xs, ws), rel * N_VWL2Norm(xs, ws));
+  EXPECT_NEAR(N_VWrmsNormMask(x, w, id), N_VWrmsNormMask(xs, ws, ids),
+              rel * N_VWrmsNormMask(xs, ws, ids));
+  // The blocked order really differs from the sequential one somewhere (else this test is moot).
+  N_Vector plain = make_fast_nvector(kN, ctx_);
+  std::copy_n(fast_nvector_data(x), kN, fast_nvector_data(plain));
+  N_Vector plain_w = N_VClone(plain);
+  std::copy_n(fast_nvector_data(w), kN, fast_nvector_data(plain_w));
+  EXPECT_TRUE(same_bits(N_VDotProd(xs, ws), N_VDotProd(plain, plain_w)));
+  const bool any_differs = bits(N_VDotProd(x, w)) != bits(N_VDotProd(xs, ws)) ||
+                           bits(N_VL1Norm(x)) != bits(N_VL1Norm(xs)) ||
+                           bits(N_VWSqrSumLocal(x, w)) != bits(N_VWSqrSumLocal(xs, ws));
+  EXPECT_TRUE(any_differs);
+  // Multi-vector forms agree with the single-vector blocked ops bit for bit.
+  N_Vector ys[5] = {w, id, x, w, id};
+  double d[5];
+  ASSERT_EQ(N_VDotProdMulti(5, x, ys, d), 0);
+  for (int i = 0; i < 5; ++i) EXPECT_TRUE(same_bits(d[i], N_VDotProd(x, ys[i])));
+  N_Vector xa[2] = {x, w}, wa[2] = {w, w};
+  double nrm[2];
+  ASSERT_EQ(N_VWrmsNormVectorArray(2, xa, wa, nrm), 0);
+  EXPECT_TRUE(same_bits(nrm[0], N_VWrmsNorm(x, w)));
+  EXPECT_TRUE(same_bits(nrm[1], N_VWrmsNorm(w, w)));
+  for (N_Vector v : {x, w, id, xs, ws, ids, plain, plain_w}) N_VDestroy(v);
+}
+
 // ------------------------------------------------------------------ fused operations
 
 // A set of `count` pairs with random contents and their serial / fast handle arrays.
@@ -553,12 +616,14 @@ TEST_F(FastNVectorOps, ScaleAddMultiVectorArrayAndLinearCombinationVectorArray) 
 
 // ------------------------------------------------------------------ integrators
 
-// kFastSerialId: the fast vector reporting SUNDIALS_NVEC_SERIAL (needed by SUNLinSol_Dense).
-enum class Kind { kFast, kFastSerialId, kSerialFused, kSerial };
+// kFastSerialId: the fast vector reporting SUNDIALS_NVEC_SERIAL (needed by SUNLinSol_Dense);
+// kFastBlocked: the fast vector with blocked sums.
+enum class Kind { kFast, kFastSerialId, kFastBlocked, kSerialFused, kSerial };
 
 N_Vector make_vector(Kind kind, sunindextype n, SUNContext ctx) {
   if (kind == Kind::kFast) return make_fast_nvector(n, ctx);
-  if (kind == Kind::kFastSerialId) return make_fast_nvector(n, ctx, FastNVectorId::kSerial);
+  if (kind == Kind::kFastSerialId) return make_fast_nvector(n, ctx, {.id = FastNVectorId::kSerial});
+  if (kind == Kind::kFastBlocked) return make_fast_nvector(n, ctx, {.blocked_sums = true});
   N_Vector v = N_VNew_Serial(n, ctx);
   if (kind == Kind::kSerialFused) N_VEnableFusedOps_Serial(v, SUNTRUE);
   return v;
@@ -803,6 +868,9 @@ TEST(FastNVectorIntegrators, ErkHeunFixedStepSameAsSerialAndConverges) {
   EXPECT_TRUE(bit_identical(fast, fused));
   EXPECT_TRUE(bit_identical(fast, serial));
   EXPECT_EQ(fast.steps, steps);
+  // At fixed step the only sum ARKODE takes is its "too much accuracy" WRMS check, so blocked
+  // sums leave the trajectory unchanged.
+  EXPECT_TRUE(bit_identical(run_erk_heun(Kind::kFastBlocked, p, h, steps), serial));
 
   // SUNDIALS 6.4 computes the lagged recurrence (one f evaluation per step); a fixed SUNDIALS
   // would compute true Heun. Either closed form must hold to round-off.
@@ -880,11 +948,21 @@ TEST(FastNVectorIntegrators, ArkDormandPrinceAdaptiveSameAsSerialAndAccurate) {
   // SUNDIALS's generic fallback, which rounds c (x - y) differently; the difference must stay
   // at round-off (here 1e-12, 1e4 unit round-offs on values of order 1).
   EXPECT_LT(max_difference(fast, serial), 1e-12);
-  // Global error of a tolerance-controlled run: a few times rtol * |y| for this damped,
-  // non-stiff problem over 5 s (about 5 periods of the fastest oscillator). 100 rtol allows for
-  // error accumulation over the ~hundreds of steps while failing on any real defect.
-  EXPECT_LT(max_error(fast, p), 100 * rtol);
+  // Global error of a tolerance-controlled run: of order rtol * |y| for this damped, non-stiff
+  // problem over 5 s (about 2.4 periods of the fastest oscillator; measured 0.12 rtol). 10 rtol
+  // allows for error accumulation over the ~500 steps while failing on any real defect.
+  EXPECT_LT(max_error(fast, p), 10 * rtol);
   EXPECT_GT(fast.steps, 10);
+  // Blocked sums change the error norms in the last bits; ARKODE's step controller amplifies
+  // that into a different (equally valid) step sequence (measured: the step sizes first differ
+  // by 1 ulp at step 124, and the run takes 499 instead of 532 steps). Both runs are
+  // tolerance-controlled solutions, so both must meet the accuracy bound and differ by less
+  // than rtol.
+  const Trajectory blocked = run_ark_dormand_prince(Kind::kFastBlocked, p, 5.0, 10, rtol, atol);
+  EXPECT_LT(max_error(blocked, p), 10 * rtol);
+  EXPECT_LT(max_difference(fast, blocked), rtol);
+  std::printf("ARKStep DP5(4) blocked sums: |blocked - serial-order| %.3g\n",
+              max_difference(fast, blocked));
   std::printf("ARKStep DP5(4): %ld steps, |y - exact| %.3g, |fast - serial(unfused)| %.3g\n",
               fast.steps, max_error(fast, p), max_difference(fast, serial));
 }
@@ -910,7 +988,7 @@ TEST(FastNVectorIntegrators, DenseLinearSolverRefusesCustomIdAcceptsSerialId) {
   Context ctx;
   SUNMatrix a = SUNDenseMatrix(4, 4, ctx);
   N_Vector custom = make_fast_nvector(4, ctx);
-  N_Vector serial_id = make_fast_nvector(4, ctx, FastNVectorId::kSerial);
+  N_Vector serial_id = make_fast_nvector(4, ctx, {.id = FastNVectorId::kSerial});
   EXPECT_EQ(N_VGetVectorID(serial_id), SUNDIALS_NVEC_SERIAL);
   N_Vector clone = N_VClone(serial_id);
   EXPECT_EQ(N_VGetVectorID(clone), SUNDIALS_NVEC_SERIAL);
