@@ -152,30 +152,91 @@ void linear_sum_raw(double a, const double* x, double b, const double* y, double
   ICESIM_SIMD for (Index i = 0; i < n; ++i) z[i] = (a * x[i]) + (b * y[i]);
 }
 
+// One pass of a linear combination over m entries: acc = start value, then acc += cs[g] xs[g]
+// for g = 0..G-1 in order, stored once. The start value is z (kKeep), c0 z (kScale) or c0 x0
+// (kFirst), as in the serial vector's three cases. Same per-entry operations in the same order as
+// the serial vector's one-vector-at-a-time loops, with one pass over z instead of nvec.
+enum class Start { kKeep, kScale, kFirst };
+
+template <int G, Start S>
+void lc_pass(double* zc, const double* x0, double c0, const double* const* xs, const double* cs,
+             Index m) {
+  const double* p[G > 0 ? G : 1];
+  double w[G > 0 ? G : 1];
+  for (int g = 0; g < G; ++g) {
+    p[g] = xs[g];
+    w[g] = cs[g];
+  }
+  ICESIM_SIMD for (Index k = 0; k < m; ++k) {
+    double acc;
+    if constexpr (S == Start::kKeep) {
+      acc = zc[k];
+    } else if constexpr (S == Start::kScale) {
+      acc = zc[k] * c0;
+    } else {
+      acc = c0 * x0[k];
+    }
+    for (int g = 0; g < G; ++g) acc += w[g] * p[g][k];
+    zc[k] = acc;
+  }
+}
+
+template <Start S>
+void lc_pass_n(int count, double* zc, const double* x0, double c0, const double* const* xs,
+               const double* cs, Index m) {
+  switch (count) {
+    case 0:
+      lc_pass<0, S>(zc, x0, c0, xs, cs, m);
+      break;
+    case 1:
+      lc_pass<1, S>(zc, x0, c0, xs, cs, m);
+      break;
+    case 2:
+      lc_pass<2, S>(zc, x0, c0, xs, cs, m);
+      break;
+    case 3:
+      lc_pass<3, S>(zc, x0, c0, xs, cs, m);
+      break;
+    default:
+      lc_pass<4, S>(zc, x0, c0, xs, cs, m);
+      break;
+  }
+}
+
+constexpr int kTermsPerPass = 4;
+
 // N_VLinearCombination for nvec >= 3: z = c0 X0 + c1 X1 + ..., accumulated term by term in index
-// order exactly as the serial vector does, but block by block so z stays in L1. Every entry only
-// depends on the same entry of the inputs, so blocking gives identical results even when some
-// X[i] is z. `x_of(i)` returns the data of X[i].
+// order exactly as the serial vector does, up to four terms per pass over z, block by block so z
+// stays in L1. If some X[i] (i >= 1) is z itself, the serial loops read z as updated by the
+// terms before i, so then we go one term per pass (blocking alone keeps that exact: every entry
+// only depends on the same entry of the inputs). `x_of(i)` returns the data of X[i].
 template <class XOf>
 void linear_combination_blocked(int nvec, const double* c, XOf x_of, double* z, Index n) {
   const double* x0 = x_of(0);
+  bool z_in_terms = false;
+  for (int i = 1; i < nvec; ++i) z_in_terms = z_in_terms || x_of(i) == z;
+  const int per_pass = z_in_terms ? 1 : kTermsPerPass;
+  const Start first = x0 != z ? Start::kFirst : (c[0] != 1.0 ? Start::kScale : Start::kKeep);
+  const double* xs[kTermsPerPass];
   for (Index start = 0; start < n; start += kChunk) {
     const Index m = std::min(kChunk, n - start);
     double* zc = z + start;
-    if (x0 == z) {
-      if (c[0] != 1.0) {
-        const double c0 = c[0];
-        ICESIM_SIMD for (Index k = 0; k < m; ++k) zc[k] *= c0;
+    const double* x0c = x0 + start;
+    int i = 1;
+    bool first_pass = true;
+    while (i < nvec || first_pass) {
+      const int count = std::min(per_pass, nvec - i);
+      for (int g = 0; g < count; ++g) xs[g] = x_of(i + g) + start;
+      const Start s = first_pass ? first : Start::kKeep;
+      if (s == Start::kFirst) {
+        lc_pass_n<Start::kFirst>(count, zc, x0c, c[0], xs, c + i, m);
+      } else if (s == Start::kScale) {
+        lc_pass_n<Start::kScale>(count, zc, x0c, c[0], xs, c + i, m);
+      } else {
+        lc_pass_n<Start::kKeep>(count, zc, x0c, c[0], xs, c + i, m);
       }
-    } else {
-      const double c0 = c[0];
-      const double* xc = x0 + start;
-      ICESIM_SIMD for (Index k = 0; k < m; ++k) zc[k] = c0 * xc[k];
-    }
-    for (int i = 1; i < nvec; ++i) {
-      const double ci = c[i];
-      const double* xc = x_of(i) + start;
-      ICESIM_SIMD for (Index k = 0; k < m; ++k) zc[k] += ci * xc[k];
+      i += count;
+      first_pass = false;
     }
   }
 }

@@ -13,6 +13,7 @@
 #include <sundials/sundials_context.h>
 
 #include <cstdlib>
+#include <ctime>
 #include <vector>
 
 #include "core/fast_nvector.hpp"
@@ -32,23 +33,30 @@ int relax_rhs(double, N_Vector y, N_Vector ydot, void*) {
   return 0;
 }
 
-enum class Vec { kSerial, kSerialFused, kFast };
+enum class Vec { kSerial, kSerialFused, kFast, kFastBlocked };
 
 N_Vector make(Vec kind, SUNContext ctx) {
   if (kind == Vec::kFast) return icesim::core::make_fast_nvector(kStates, ctx);
+  if (kind == Vec::kFastBlocked) {
+    return icesim::core::make_fast_nvector(kStates, ctx, {.blocked_sums = true});
+  }
   N_Vector v = N_VNew_Serial(kStates, ctx);
   if (kind == Vec::kSerialFused) N_VEnableFusedOps_Serial(v, SUNTRUE);
   return v;
 }
 
-void set_counters(benchmark::State& state) {
+// This thread's CPU time in seconds (the machine is shared, so wall time would mislead).
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Per step (or per call for the single-op benchmarks), from CPU time over the timed loop.
+void set_counters(benchmark::State& state, double cpu_s) {
   const auto it = static_cast<double>(state.iterations());
-  // kIsRate | kInvert turns "value per second" into "seconds per value".
-  state.counters["us_per_step"] =
-      benchmark::Counter(it * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["ns_per_state_step"] =
-      benchmark::Counter(it * static_cast<double>(kStates) * 1e-9,
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["us_per_step"] = cpu_s * 1e6 / it;
+  state.counters["ns_per_state_step"] = cpu_s * 1e9 / (it * static_cast<double>(kStates));
 }
 
 class Sundials {
@@ -74,13 +82,14 @@ void erk_heun(benchmark::State& state, Vec kind) {
     return;
   }
   double t = 0.0;
+  const double t0 = thread_cpu_s();
   for (auto _ : state) {
     if (ERKStepEvolve(mem, 1e30, y, &t, ARK_ONE_STEP) != ARK_SUCCESS) {
       state.SkipWithError("ERKStepEvolve failed");
       break;
     }
   }
-  set_counters(state);
+  set_counters(state, thread_cpu_s() - t0);
   ERKStepFree(&mem);
   N_VDestroy(y);
 }
@@ -97,13 +106,14 @@ void ark_heun(benchmark::State& state, Vec kind) {
     return;
   }
   double t = 0.0;
+  const double t0 = thread_cpu_s();
   for (auto _ : state) {
     if (ARKStepEvolve(mem, 1e30, y, &t, ARK_ONE_STEP) != ARK_SUCCESS) {
       state.SkipWithError("ARKStepEvolve failed");
       break;
     }
   }
-  set_counters(state);
+  set_counters(state, thread_cpu_s() - t0);
   ARKStepFree(&mem);
   N_VDestroy(y);
 }
@@ -111,21 +121,26 @@ void ark_heun(benchmark::State& state, Vec kind) {
 void BM_ErkHeun_Serial(benchmark::State& s) { erk_heun(s, Vec::kSerial); }
 void BM_ErkHeun_SerialFused(benchmark::State& s) { erk_heun(s, Vec::kSerialFused); }
 void BM_ErkHeun_Fast(benchmark::State& s) { erk_heun(s, Vec::kFast); }
+void BM_ErkHeun_FastBlocked(benchmark::State& s) { erk_heun(s, Vec::kFastBlocked); }
 void BM_ArkHeun_Serial(benchmark::State& s) { ark_heun(s, Vec::kSerial); }
 void BM_ArkHeun_SerialFused(benchmark::State& s) { ark_heun(s, Vec::kSerialFused); }
 void BM_ArkHeun_Fast(benchmark::State& s) { ark_heun(s, Vec::kFast); }
+void BM_ArkHeun_FastBlocked(benchmark::State& s) { ark_heun(s, Vec::kFastBlocked); }
 BENCHMARK(BM_ErkHeun_Serial);
 BENCHMARK(BM_ErkHeun_SerialFused);
 BENCHMARK(BM_ErkHeun_Fast);
+BENCHMARK(BM_ErkHeun_FastBlocked);
 BENCHMARK(BM_ArkHeun_Serial);
 BENCHMARK(BM_ArkHeun_SerialFused);
 BENCHMARK(BM_ArkHeun_Fast);
+BENCHMARK(BM_ArkHeun_FastBlocked);
 
 // The floor: Heun written by hand over raw arrays (two f evaluations, as true Heun).
 void BM_HandHeun(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(kStates);
   std::vector<double> y(n, 0.0), k1(n), k2(n), tmp(n);
   const double h = kStep;
+  const double t0 = thread_cpu_s();
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) k1[i] = 1.0 - y[i];
     for (std::size_t i = 0; i < n; ++i) tmp[i] = y[i] + h * k1[i];
@@ -134,7 +149,7 @@ void BM_HandHeun(benchmark::State& state) {
     benchmark::DoNotOptimize(y.data());
     benchmark::ClobberMemory();
   }
-  set_counters(state);
+  set_counters(state, thread_cpu_s() - t0);
 }
 BENCHMARK(BM_HandHeun);
 
@@ -144,11 +159,12 @@ void op_linear_sum(benchmark::State& state, Vec kind) {
   N_Vector x = make(kind, s.ctx()), y = make(kind, s.ctx()), z = make(kind, s.ctx());
   N_VConst(1.0, x);
   N_VConst(2.0, y);
+  const double t0 = thread_cpu_s();
   for (auto _ : state) {
     N_VLinearSum(0.3, x, 0.7, y, z);
     benchmark::ClobberMemory();
   }
-  set_counters(state);
+  set_counters(state, thread_cpu_s() - t0);
   N_VDestroy(x);
   N_VDestroy(y);
   N_VDestroy(z);
@@ -160,11 +176,12 @@ void op_linear_combination3(benchmark::State& state, Vec kind) {
   N_Vector z = make(kind, s.ctx());
   for (N_Vector v : x) N_VConst(1.0, v);
   double c[3] = {1.0, 0.5e-3, 0.5e-3};
+  const double t0 = thread_cpu_s();
   for (auto _ : state) {
     N_VLinearCombination(3, c, x, z);
     benchmark::ClobberMemory();
   }
-  set_counters(state);
+  set_counters(state, thread_cpu_s() - t0);
   for (N_Vector v : x) N_VDestroy(v);
   N_VDestroy(z);
 }
@@ -174,8 +191,9 @@ void op_wrms_norm(benchmark::State& state, Vec kind) {
   N_Vector x = make(kind, s.ctx()), w = make(kind, s.ctx());
   N_VConst(1.0, x);
   N_VConst(2.0, w);
+  const double t0 = thread_cpu_s();
   for (auto _ : state) benchmark::DoNotOptimize(N_VWrmsNorm(x, w));
-  set_counters(state);
+  set_counters(state, thread_cpu_s() - t0);
   N_VDestroy(x);
   N_VDestroy(w);
 }
@@ -188,12 +206,14 @@ void BM_LinearCombination3_SerialFused(benchmark::State& s) {
 void BM_LinearCombination3_Fast(benchmark::State& s) { op_linear_combination3(s, Vec::kFast); }
 void BM_WrmsNorm_Serial(benchmark::State& s) { op_wrms_norm(s, Vec::kSerial); }
 void BM_WrmsNorm_Fast(benchmark::State& s) { op_wrms_norm(s, Vec::kFast); }
+void BM_WrmsNorm_FastBlocked(benchmark::State& s) { op_wrms_norm(s, Vec::kFastBlocked); }
 BENCHMARK(BM_LinearSum_Serial);
 BENCHMARK(BM_LinearSum_Fast);
 BENCHMARK(BM_LinearCombination3_SerialFused);
 BENCHMARK(BM_LinearCombination3_Fast);
 BENCHMARK(BM_WrmsNorm_Serial);
 BENCHMARK(BM_WrmsNorm_Fast);
+BENCHMARK(BM_WrmsNorm_FastBlocked);
 
 }  // namespace
 

@@ -491,15 +491,19 @@ class PairSet {
 
 TEST_F(FastNVectorOps, LinearCombination) {
   for (int nvec : {1, 2, 3, 5, 8}) {
-    for (int mode = 0; mode < 3; ++mode) {  // 0: z distinct, 1: z == X[0] with c0 = 1, 2: c0 != 1
+    // 0: z distinct, 1: z == X[0] with c0 = 1, 2: z == X[0] with c0 != 1, 3: z == X[last] (the
+    // serial loops then read z as updated by the earlier terms).
+    for (int mode = 0; mode < 4; ++mode) {
+      if (mode == 3 && nvec < 3) continue;
       PairSet xs(nvec, kN, ctx_, rng_);
       Pair z(kN, ctx_);
       std::vector<double> c;
       for (int i = 0; i < nvec; ++i) c.push_back(uniform(rng_, -2, 2));
       if (nvec == 2 && mode == 0) c[1] = c[0];  // the a == b special case of the linear sum
       if (mode == 1) c[0] = 1.0;
-      N_Vector zs = mode == 0 ? z.s() : xs.s()[0];
-      N_Vector zf = mode == 0 ? z.f() : xs.f()[0];
+      const int zi = mode == 3 ? nvec - 1 : 0;
+      N_Vector zs = mode == 0 ? z.s() : xs.s()[zi];
+      N_Vector zf = mode == 0 ? z.f() : xs.f()[zi];
       ASSERT_EQ(N_VLinearCombination(nvec, c.data(), xs.s(), zs), 0);
       ASSERT_EQ(N_VLinearCombination(nvec, c.data(), xs.f(), zf), 0);
       EXPECT_TRUE(identical(z)) << "nvec=" << nvec << " mode=" << mode;
