@@ -32,10 +32,10 @@ enum class FastNVectorId { kCustom, kSerial };
 struct FastNVectorOptions {
   FastNVectorId id = FastNVectorId::kCustom;
   // false (default): sums (dot products, norms) in index order, bit-identical to
-  // N_Vector_Serial. true: sums over 8 interleaved partial sums combined pairwise, about 4x
+  // N_Vector_Serial. true: sums over 8 interleaved partial sums combined pairwise, about 3x
   // faster; the result is the same on every machine but differs from the serial vector in the
   // last bits (|difference| <= 2 gamma_n sum |terms|, gamma_n = n u / (1 - n u), Higham, Accuracy
-  // and Stability of Numerical Algorithms, 2nd ed., eq. (4.4)). ARKODE takes a WRMS norm every
+  // and Stability of Numerical Algorithms, 2nd ed., sec. 4.2). ARKODE takes a WRMS norm every
   // step even at fixed step (its "too much accuracy" check), so this matters for ERKStep too.
   bool blocked_sums = false;
 };

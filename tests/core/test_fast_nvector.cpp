@@ -399,9 +399,11 @@ TEST_F(FastNVectorOps, InvTestConstrMaskMinQuotient) {
 }
 
 // Blocked sums: a different summation order, so compare with the serial result through the
-// recursive-summation error bound. Each of the two sums is within gamma_n * sum|t_i| of the exact
-// sum (Higham, Accuracy and Stability of Numerical Algorithms, 2nd ed., eq. (4.4), any order),
-// hence they are within 2 gamma_n * sum|t_i| of each other; gamma_n = n u / (1 - n u).
+// summation error bound. Both vectors round the terms t_i (x_i y_i, (x_i w_i)^2, |x_i|)
+// identically; only the order of addition differs, and any order of adding n terms is within
+// gamma_{n-1} * sum|t_i| of their exact sum (Higham, Accuracy and Stability of Numerical
+// Algorithms, 2nd ed., sec. 4.2), hence the two are within 2 gamma_n * sum|t_i| of each other;
+// gamma_n = n u / (1 - n u).
 double gamma_n(sunindextype n) {
   const double u = DBL_EPSILON / 2.0;
   return static_cast<double>(n) * u / (1.0 - static_cast<double>(n) * u);
