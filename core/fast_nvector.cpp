@@ -14,6 +14,10 @@
 
 #include "core/errors.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 // Reference for every operation's arithmetic: SUNDIALS 6.4.1 user guide, section "Description of
 // the NVECTOR operations" (definitions of each op), and the order of floating-point operations in
 // N_Vector_Serial (src/nvector/serial/nvector_serial.c), which this file reproduces so that results
@@ -309,12 +313,29 @@ double maxnorm_raw(const double* x, Index n) {
   constexpr int kLanes = 8;
   double lane[kLanes] = {};
   Index i = 0;
+#if defined(__SSE2__)
+  // _mm_max_pd(a, m) is exactly (a > m ? a : m), NaN included (Intel SDM, MAXPD); GCC does not
+  // vectorise the ternary by itself.
+  const __m128d sign = _mm_set1_pd(-0.0);
+  __m128d m0 = _mm_setzero_pd(), m1 = m0, m2 = m0, m3 = m0;
+  for (; i + kLanes <= n; i += kLanes) {
+    m0 = _mm_max_pd(_mm_andnot_pd(sign, _mm_loadu_pd(x + i)), m0);
+    m1 = _mm_max_pd(_mm_andnot_pd(sign, _mm_loadu_pd(x + i + 2)), m1);
+    m2 = _mm_max_pd(_mm_andnot_pd(sign, _mm_loadu_pd(x + i + 4)), m2);
+    m3 = _mm_max_pd(_mm_andnot_pd(sign, _mm_loadu_pd(x + i + 6)), m3);
+  }
+  _mm_storeu_pd(lane, m0);
+  _mm_storeu_pd(lane + 2, m1);
+  _mm_storeu_pd(lane + 4, m2);
+  _mm_storeu_pd(lane + 6, m3);
+#else
   for (; i + kLanes <= n; i += kLanes) {
     for (int l = 0; l < kLanes; ++l) {
       const double a = std::fabs(x[i + l]);
       lane[l] = a > lane[l] ? a : lane[l];
     }
   }
+#endif
   double m = 0.0;
   for (int l = 0; l < kLanes; ++l) m = lane[l] > m ? lane[l] : m;
   for (; i < n; ++i) {
@@ -340,14 +361,29 @@ double min_raw(const double* x, Index n) {
   const double first = x[0];
   if (std::isnan(first) || n < 2 * kLanes) return min_sequential(x, n);
   double lane[kLanes];
-  for (int l = 0; l < kLanes; ++l) lane[l] = first;
   Index i = 0;
+#if defined(__SSE2__)
+  // _mm_min_pd(a, m) is exactly (a < m ? a : m), NaN included (Intel SDM, MINPD).
+  __m128d m0 = _mm_set1_pd(first), m1 = m0, m2 = m0, m3 = m0;
+  for (; i + kLanes <= n; i += kLanes) {
+    m0 = _mm_min_pd(_mm_loadu_pd(x + i), m0);
+    m1 = _mm_min_pd(_mm_loadu_pd(x + i + 2), m1);
+    m2 = _mm_min_pd(_mm_loadu_pd(x + i + 4), m2);
+    m3 = _mm_min_pd(_mm_loadu_pd(x + i + 6), m3);
+  }
+  _mm_storeu_pd(lane, m0);
+  _mm_storeu_pd(lane + 2, m1);
+  _mm_storeu_pd(lane + 4, m2);
+  _mm_storeu_pd(lane + 6, m3);
+#else
+  for (int l = 0; l < kLanes; ++l) lane[l] = first;
   for (; i + kLanes <= n; i += kLanes) {
     for (int l = 0; l < kLanes; ++l) {
       const double a = x[i + l];
       lane[l] = a < lane[l] ? a : lane[l];
     }
   }
+#endif
   double m = first;
   for (int l = 0; l < kLanes; ++l) m = lane[l] < m ? lane[l] : m;
   for (; i < n; ++i) m = x[i] < m ? x[i] : m;

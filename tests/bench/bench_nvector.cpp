@@ -198,6 +198,24 @@ void op_wrms_norm(benchmark::State& state, Vec kind) {
   N_VDestroy(w);
 }
 
+void op_min_max(benchmark::State& state, Vec kind) {
+  Sundials s;
+  N_Vector x = make(kind, s.ctx());
+  for (sunindextype i = 0; i < kStates; ++i) N_VGetArrayPointer(x)[i] = 1.0 + 1e-4 * (i % 97);
+  const double t0 = thread_cpu_s();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(N_VMin(x));
+    benchmark::DoNotOptimize(N_VMaxNorm(x));
+  }
+  set_counters(state, thread_cpu_s() - t0);
+  N_VDestroy(x);
+}
+
+void BM_MinPlusMaxNorm_Serial(benchmark::State& s) { op_min_max(s, Vec::kSerial); }
+void BM_MinPlusMaxNorm_Fast(benchmark::State& s) { op_min_max(s, Vec::kFast); }
+BENCHMARK(BM_MinPlusMaxNorm_Serial);
+BENCHMARK(BM_MinPlusMaxNorm_Fast);
+
 void BM_LinearSum_Serial(benchmark::State& s) { op_linear_sum(s, Vec::kSerial); }
 void BM_LinearSum_Fast(benchmark::State& s) { op_linear_sum(s, Vec::kFast); }
 void BM_LinearCombination3_SerialFused(benchmark::State& s) {
