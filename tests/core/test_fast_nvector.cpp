@@ -943,6 +943,39 @@ TEST(FastNVectorIntegrators, ArkExplicitHeunFixedStepSameAsSerialAndExact) {
               true_heun, err_h, err_h / err_h2);
 }
 
+TEST(FastNVectorIntegrators, WrappedStateBufferIsIntegratedInPlace) {
+  // The way the system builder may use it: the output vector views icesim's own state buffer,
+  // so after each step the buffer holds the solution (SUNDIALS writes yout into it).
+  auto p = DampedOscillators::make(300, 1.0, 3.0, 0.05);
+  const auto n = static_cast<sunindextype>(p.states());
+  const double h = 0.01;
+  const int steps = 50;
+  const Trajectory reference = run_ark_heun(Kind::kSerial, p, h, steps);
+  Context ctx;
+  std::vector<double> state(p.states());
+  p.initial(state.data());
+  FastNVector y = FastNVector::wrap(state.data(), n, ctx);
+  void* mem = ARKStepCreate(DampedOscillators::rhs, nullptr, 0.0, y, ctx);
+  ASSERT_NE(mem, nullptr);
+  ASSERT_EQ(ARKStepSetUserData(mem, &p), ARK_SUCCESS);
+  ASSERT_EQ(ARKStepSetTableNum(mem, ARKODE_DIRK_NONE, ARKODE_HEUN_EULER_2_1_2), ARK_SUCCESS);
+  ASSERT_EQ(ARKStepSetFixedStep(mem, h), ARK_SUCCESS);
+  double t = 0.0;
+  for (int k = 0; k < steps; ++k) ASSERT_EQ(ARKStepEvolve(mem, 1e6, y, &t, ARK_ONE_STEP), 0);
+  ARKStepFree(&mem);
+  EXPECT_EQ(y.data(), state.data());
+  const double* last = reference.y.data() + (steps - 1) * p.states();
+  for (std::size_t i = 0; i < p.states(); ++i) ASSERT_EQ(bits(state[i]), bits(last[i])) << i;
+  // Vector arrays built by SUNDIALS from a fast template are fast vectors owning their data.
+  N_Vector* arr = N_VCloneVectorArray(3, y);
+  ASSERT_NE(arr, nullptr);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_TRUE(is_fast_nvector(arr[i]));
+    EXPECT_NE(N_VGetArrayPointer(arr[i]), state.data());
+  }
+  N_VDestroyVectorArray(arr, 3);
+}
+
 TEST(FastNVectorIntegrators, ArkDormandPrinceAdaptiveSameAsSerialAndAccurate) {
   auto p = DampedOscillators::make(300, 1.0, 3.0, 0.05);
   const double rtol = 1e-9, atol = 1e-12;
