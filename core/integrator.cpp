@@ -1,6 +1,6 @@
 #include "core/integrator.hpp"
 
-#include <arkode/arkode_erkstep.h>
+#include <arkode/arkode_arkstep.h>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -66,11 +66,12 @@ struct Integrator::Impl {
   void free_solver() {
     if (erk) {
       long n = 0, nfe = 0;
-      ERKStepGetNumSteps(erk, &n);
-      ERKStepGetNumRhsEvals(erk, &nfe);
+      ARKStepGetNumSteps(erk, &n);
+      long nfi = 0;
+      ARKStepGetNumRhsEvals(erk, &nfe, &nfi);
       prior_steps += n;
       prior_rhs += nfe;
-      ERKStepFree(&erk);
+      ARKStepFree(&erk);
     }
     if (cvode) {
       long n = 0, nfe = 0;
@@ -106,7 +107,7 @@ void capture_error(int, const char* module, const char* function, char* msg, voi
 void check_arkode(int flag, const char* call, double t) {
   if (flag < 0)
     throw RunError(std::string("integrator failed at t = ") + at_time(t) + " s: " + call +
-                   " returned " + ERKStepGetReturnFlagName(flag) +
+                   " returned " + ARKStepGetReturnFlagName(flag) +
                    (last_sundials_message.empty() ? "" : " (" + last_sundials_message + ")"));
 }
 void check_cvode(int flag, const char* call, double t) {
@@ -119,8 +120,15 @@ void check_ptr(const void* p, const char* call) {
   if (!p) throw RunError(std::string("SUNDIALS ") + call + " failed (out of memory?)");
 }
 
-// Forward Euler tableau (Butcher 2008, section 20).
+// Classic fourth-order Runge-Kutta and forward Euler tableaux (Butcher 2008, eq. 235a / 200).
 ARKodeButcherTable make_table(const std::string& method) {
+  if (method == "rk4") {
+    const double c[4] = {0.0, 0.5, 0.5, 1.0};
+    const double A[16] = {0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 1.0, 0};
+    const double b[4] = {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0};
+    return ARKodeButcherTable_Create(4, 4, 0, const_cast<double*>(c), const_cast<double*>(A),
+                                     const_cast<double*>(b), nullptr);
+  }
   if (method == "euler") {
     const double c[1] = {0.0};
     const double A[1] = {0.0};
@@ -148,7 +156,7 @@ int Integrator::rhs_callback(double t, N_Vector yv, N_Vector dv, void* user) {
   Impl& m = *self->impl_;
   try {
     double h = self->settings_.step_s;
-    if (m.erk) ERKStepGetCurrentStep(m.erk, &h);
+    if (m.erk) ARKStepGetCurrentStep(m.erk, &h);
     if (m.cvode) CVodeGetCurrentStep(m.cvode, &h);
     const std::span<const double> x(nvector_data(yv), m.size);
     const std::span<double> dx(nvector_data(dv), m.size);
@@ -166,7 +174,7 @@ void Integrator::start(double t, const std::vector<double>& x) {
   m.t = t;
   if (same_size && m.erk) {
     std::copy(x.begin(), x.end(), nvector_data(m.y));
-    check_arkode(ERKStepReset(m.erk, t, m.y), "ERKStepReset", t);
+    check_arkode(ARKStepReset(m.erk, t, m.y), "ARKStepReset", t);
     ++m.restarts;
     return;
   }
@@ -217,40 +225,34 @@ void Integrator::start(double t, const std::vector<double>& x) {
     return;
   }
 
-  m.erk = ERKStepCreate(&Integrator::rhs_callback, t, m.y, m.ctx);
-  check_ptr(m.erk, "ERKStepCreate");
-  check_arkode(ERKStepSetErrHandlerFn(m.erk, capture_error, nullptr), "ERKStepSetErrHandlerFn", t);
-  check_arkode(ERKStepSetUserData(m.erk, this), "ERKStepSetUserData", t);
+  m.erk = ARKStepCreate(&Integrator::rhs_callback, nullptr, t, m.y, m.ctx);
+  check_ptr(m.erk, "ARKStepCreate");
+  check_arkode(ARKStepSetErrHandlerFn(m.erk, capture_error, nullptr), "ARKStepSetErrHandlerFn", t);
+  check_arkode(ARKStepSetUserData(m.erk, this), "ARKStepSetUserData", t);
   if (m.table) {
-    check_arkode(ERKStepSetTable(m.erk, m.table), "ERKStepSetTable", t);
+    check_arkode(ARKStepSetTables(m.erk, m.table->q, m.table->p, nullptr, m.table), "ARKStepSetTables", t);
   } else if (method == "heun") {
-    check_arkode(ERKStepSetTableNum(m.erk, ARKODE_HEUN_EULER_2_1_2), "ERKStepSetTableNum", t);
-  } else if (method == "rk4") {
-    // Zonneveld's 4(3) pair: its fourth-order solution is the classic Runge-Kutta method
-    // (Butcher 2008, eq. 235d); the fifth stage only feeds the unused embedding. A tableau built
-    // with ARKodeButcherTable_Create gave third-order results with the Debian SUNDIALS 6.4
-    // library (see tests/core/test_integrator.cpp), so the library's own table is used.
-    check_arkode(ERKStepSetTableNum(m.erk, ARKODE_ZONNEVELD_5_3_4), "ERKStepSetTableNum", t);
+    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, ARKODE_HEUN_EULER_2_1_2), "ARKStepSetTableNum", t);
   } else if (method == "rk3") {
-    check_arkode(ERKStepSetTableNum(m.erk, ARKODE_BOGACKI_SHAMPINE_4_2_3), "ERKStepSetTableNum", t);
+    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, ARKODE_BOGACKI_SHAMPINE_4_2_3), "ARKStepSetTableNum", t);
   } else if (method == "dopri5") {
-    check_arkode(ERKStepSetTableNum(m.erk, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum", t);
+    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, ARKODE_DORMAND_PRINCE_7_4_5), "ARKStepSetTableNum", t);
   } else if (method == "verner6") {
-    check_arkode(ERKStepSetTableNum(m.erk, ARKODE_VERNER_8_5_6), "ERKStepSetTableNum", t);
+    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, ARKODE_VERNER_8_5_6), "ARKStepSetTableNum", t);
   } else if (method == "fehlberg8") {
-    check_arkode(ERKStepSetTableNum(m.erk, ARKODE_FEHLBERG_13_7_8), "ERKStepSetTableNum", t);
+    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, ARKODE_FEHLBERG_13_7_8), "ARKStepSetTableNum", t);
   }
-  check_arkode(ERKStepSetMaxNumSteps(m.erk, 100000000), "ERKStepSetMaxNumSteps", t);
+  check_arkode(ARKStepSetMaxNumSteps(m.erk, 100000000), "ARKStepSetMaxNumSteps", t);
   if (settings_.fixed_step()) {
-    check_arkode(ERKStepSetFixedStep(m.erk, settings_.step_s), "ERKStepSetFixedStep", t);
+    check_arkode(ARKStepSetFixedStep(m.erk, settings_.step_s), "ARKStepSetFixedStep", t);
   } else {
     check_arkode(
-        ERKStepSStolerances(m.erk, settings_.relative_tolerance, settings_.absolute_tolerance),
-        "ERKStepSStolerances", t);
+        ARKStepSStolerances(m.erk, settings_.relative_tolerance, settings_.absolute_tolerance),
+        "ARKStepSStolerances", t);
     if (settings_.max_step_s > 0)
-      check_arkode(ERKStepSetMaxStep(m.erk, settings_.max_step_s), "ERKStepSetMaxStep", t);
+      check_arkode(ARKStepSetMaxStep(m.erk, settings_.max_step_s), "ARKStepSetMaxStep", t);
     if (settings_.step_s > 0)
-      check_arkode(ERKStepSetInitStep(m.erk, settings_.step_s), "ERKStepSetInitStep", t);
+      check_arkode(ARKStepSetInitStep(m.erk, settings_.step_s), "ARKStepSetInitStep", t);
   }
 }
 
@@ -261,10 +263,10 @@ double Integrator::step(double t_stop, std::vector<double>& x) {
   m.error = nullptr;
   last_sundials_message.clear();
   if (m.erk) {
-    check_arkode(ERKStepSetStopTime(m.erk, t_stop), "ERKStepSetStopTime", m.t);
-    flag = ERKStepEvolve(m.erk, t_stop, m.y, &t_out, ARK_ONE_STEP);
+    check_arkode(ARKStepSetStopTime(m.erk, t_stop), "ARKStepSetStopTime", m.t);
+    flag = ARKStepEvolve(m.erk, t_stop, m.y, &t_out, ARK_ONE_STEP);
     if (m.error) std::rethrow_exception(m.error);
-    check_arkode(flag, "ERKStepEvolve", m.t);
+    check_arkode(flag, "ARKStepEvolve", m.t);
   } else {
     check_cvode(CVodeSetStopTime(m.cvode, t_stop), "CVodeSetStopTime", m.t);
     flag = CVode(m.cvode, t_stop, m.y, &t_out, CV_ONE_STEP);
@@ -282,8 +284,9 @@ IntegratorStats Integrator::stats() const {
   const Impl& m = *impl_;
   long n = 0, nfe = 0;
   if (m.erk) {
-    ERKStepGetNumSteps(m.erk, &n);
-    ERKStepGetNumRhsEvals(m.erk, &nfe);
+    ARKStepGetNumSteps(m.erk, &n);
+    long nfi = 0;
+    ARKStepGetNumRhsEvals(m.erk, &nfe, &nfi);
   } else if (m.cvode) {
     CVodeGetNumSteps(m.cvode, &n);
     CVodeGetNumRhsEvals(m.cvode, &nfe);

@@ -3,8 +3,12 @@
 // return code is checked and turned into a RunError naming the call and the time.
 //
 // Methods, chosen by name in the scenario (simulation.integrator.method):
-//   fixed step (ARKODE ERKStep with a fixed step):  euler, heun, rk3, rk4
-//   adaptive (ARKODE ERKStep with error control):   dopri5 (order 5), verner6, fehlberg8
+//   fixed step (ARKODE ARKStep, explicit only, fixed step):  euler, heun, rk3, rk4 (classic)
+//   adaptive (ARKODE ARKStep, explicit, error control):      dopri5 (order 5), verner6, fehlberg8
+// ARKStep rather than ERKStep: the Debian SUNDIALS 6.4.1 ERKStep wrongly reuses the last stage
+// derivative as the next step's first for tables that are not first-same-as-last (fixed in
+// SUNDIALS 6.7.0), which turned Heun into a lagged one-evaluation method and classic RK4 into a
+// third-order one (measured: tests/core/test_integrator.cpp, docs/integrators.md).
 //   adaptive implicit (CVODE):                      cvode_bdf (stiff), cvode_adams
 #include <exception>
 #include <memory>
