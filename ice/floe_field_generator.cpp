@@ -420,7 +420,7 @@ GeneratedFloeField generate_floe_field(const FloeFieldParams& p) {
     for (std::size_t i = 0; i < n; ++i)
       triplets.emplace_back(static_cast<int>(i), static_cast<int>(i), shift);
     jac.setFromTriplets(triplets.begin(), triplets.end());
-    cg.setTolerance(1e-8);
+    cg.setTolerance(1e-5);
     cg.setMaxIterations(4 * static_cast<Eigen::Index>(std::sqrt(static_cast<double>(n))) + 200);
     cg.compute(jac);
     const Eigen::VectorXd step = cg.solve(r);
