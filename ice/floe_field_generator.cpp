@@ -378,6 +378,24 @@ GeneratedFloeField generate_floe_field(const FloeFieldParams& p) {
     sx[k] = (ix + 0.5 + kJitter * (uniform01(rng()) - 0.5)) * hx;
     sy[k] = (iy + 0.5 + kJitter * (uniform01(rng()) - 0.5)) * hy;
   }
+  // Number the sites row by row (bands one search-grid cell high) so that neighbours are close in
+  // memory; the sampled sizes are independent of position, so any numbering keeps them random.
+  {
+    const double band = std::sqrt(field_area / static_cast<double>(n));
+    std::vector<std::size_t> order(n);
+    for (std::size_t k = 0; k < n; ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      const double ra = std::floor(sy[a] / band), rb = std::floor(sy[b] / band);
+      return ra < rb || (ra == rb && (sx[a] < sx[b] || (sx[a] == sx[b] && sy[a] < sy[b])));
+    });
+    std::vector<double> ox(n), oy(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      ox[k] = sx[order[k]];
+      oy[k] = sy[order[k]];
+    }
+    sx.swap(ox);
+    sy.swap(oy);
+  }
 
   // Target cell areas: floe area / achieved-by-sampling concentration, summing to the field.
   double floe_area_sum = 0.0;
@@ -406,7 +424,7 @@ GeneratedFloeField generate_floe_field(const FloeFieldParams& p) {
   const double min_area_floor =
       0.5 * std::min(target.minCoeff(),
                      *std::min_element(diagram.areas().begin(), diagram.areas().end()));
-  constexpr double kTolerance = 1e-4;  // relative cell-area error at which Newton stops
+  constexpr double kTolerance = 1e-3;  // relative cell-area error at which Newton stops
   constexpr int kMaxIterations = 30;
   int iterations = 0;
   std::vector<Eigen::Triplet<double>> triplets;
@@ -420,7 +438,7 @@ GeneratedFloeField generate_floe_field(const FloeFieldParams& p) {
     for (std::size_t i = 0; i < n; ++i)
       triplets.emplace_back(static_cast<int>(i), static_cast<int>(i), shift);
     jac.setFromTriplets(triplets.begin(), triplets.end());
-    cg.setTolerance(1e-5);
+    cg.setTolerance(1e-3);
     cg.setMaxIterations(4 * static_cast<Eigen::Index>(std::sqrt(static_cast<double>(n))) + 200);
     cg.compute(jac);
     const Eigen::VectorXd step = cg.solve(r);
