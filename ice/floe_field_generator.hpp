@@ -51,7 +51,8 @@ struct FloeFieldStats {
   double max_size_m = 0.0;
   double mean_thickness_m = 0.0;
   // Floes left smaller than sampled because their cell did not reach its target area (the
-  // shrink factor is capped at 0.98 to keep a gap); zero when the iteration converged.
+  // shrink factor is capped at 0.98 to keep a gap), plus floes dropped because their cell came
+  // out empty; zero when the Newton iteration converged.
   std::size_t undersized_count = 0;
   int newton_iterations = 0;
   double max_relative_cell_area_error = 0.0;  // |cell area - target| / target, worst cell
