@@ -10,6 +10,7 @@
 #include "core/errors.hpp"
 #include "core/polygon.hpp"
 #include "ice/floe_field_generator.hpp"
+#include "ice/floe_shape.hpp"
 
 namespace icesim::ice {
 namespace {
@@ -107,6 +108,8 @@ TEST_P(Concentration, ReachedWithoutOverlapAndSizesWithinSpread) {
     const double d = equivalent_diameter(q);
     EXPECT_GE(d, 8.0 * (1.0 - 1e-9)) << "floe " << i;
     EXPECT_LE(d, 12.0 * (1.0 + 1e-9)) << "floe " << i;
+    // Every generated floe must be accepted as a rigid body by the ice-field block.
+    EXPECT_NO_THROW(FloeShape(q, g.field.thickness_m(i), 900.0)) << "floe " << i;
     EXPECT_GE(g.field.thickness_m(i), 0.4);
     EXPECT_LE(g.field.thickness_m(i), 0.6);
   }
@@ -118,6 +121,23 @@ TEST_P(Concentration, ReachedWithoutOverlapAndSizesWithinSpread) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Targets, Concentration, ::testing::Values(0.1, 0.3, 0.5, 0.7, 0.9));
+
+TEST(FloeFieldGenerator, NarrowChannelField) {
+  // A channel one to two floes wide (brash-ice channel style): the grid degenerates to a row.
+  FloeFieldParams p;
+  p.width_m = 400.0;
+  p.length_m = 14.0;
+  p.concentration = 0.85;
+  p.floe_size_m = 10.0;
+  p.size_spread = 0.2;
+  p.seed = 5;
+  const GeneratedFloeField g = generate_floe_field(p);
+  EXPECT_NEAR(g.stats.achieved_concentration, 0.85, 0.01);
+  EXPECT_EQ(g.stats.undersized_count, 0u);
+  EXPECT_EQ(count_overlaps(outlines(g.field)), 0u);
+  EXPECT_GE(g.stats.min_size_m, 8.0 * (1.0 - 1e-9));
+  EXPECT_LE(g.stats.max_size_m, 12.0 * (1.0 + 1e-9));
+}
 
 TEST(FloeFieldGenerator, SameSeedSameFieldDifferentSeedDifferentField) {
   FloeFieldParams p;
