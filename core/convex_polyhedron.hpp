@@ -1,0 +1,94 @@
+#pragma once
+// A convex polyhedron in its body frame (vertices, outward face planes, edges, distinct edge
+// directions) and its posed copy in the global frame. The posed copy has fixed capacity and is
+// filled without allocation, so the contact loop can re-pose floes every step.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace icesim::core {
+
+inline constexpr int kMaxPolyVertices = 64;
+inline constexpr int kMaxPolyFaces = 64;
+inline constexpr int kMaxPolyEdges = 96;
+inline constexpr int kMaxPolyEdgeDirections = 96;
+
+struct PosedPolyhedron;
+
+class ConvexPolyhedron {
+ public:
+  // 3-D convex hull of a point set (body frame). Interior and duplicate points are dropped.
+  // Throws InputError if the points are fewer than 4, coplanar, or exceed the capacity.
+  static ConvexPolyhedron from_points(const std::vector<Vec3>& points);
+  // A convex polygon (counter-clockwise seen from +z, body-frame x-y) extruded between
+  // z_bottom_m and z_top_m: the floe shape. O(n), no hull computation.
+  static ConvexPolyhedron from_prism(const std::vector<Eigen::Vector2d>& polygon_ccw,
+                                     double z_bottom_m, double z_top_m);
+
+  int num_vertices() const { return static_cast<int>(vertices_.size()); }
+  int num_faces() const { return static_cast<int>(face_normals_.size()); }
+  int num_edges() const { return static_cast<int>(edges_.size()); }
+  const std::vector<Vec3>& vertices() const { return vertices_; }
+  const std::vector<Vec3>& face_normals() const { return face_normals_; }    // unit, outward
+  const std::vector<double>& face_offsets() const { return face_offsets_; }  // n . x = offset
+  // Vertex indices of face f, counter-clockwise seen from outside.
+  const int* face_begin(int f) const { return face_vertices_.data() + face_start_[f]; }
+  int face_size(int f) const { return face_start_[f + 1] - face_start_[f]; }
+  const std::vector<std::array<std::uint8_t, 2>>& edges() const { return edges_; }
+  const std::vector<Vec3>& edge_directions() const { return edge_dirs_; }  // unit, distinct
+  const Vec3& centre() const { return centre_; }          // mean of the vertices (inside the body)
+  double bounding_radius_m() const { return radius_m_; }  // about centre()
+
+  // Writes the vertices, face normals, edge directions and centre in the global frame.
+  void transform_into(const Pose& pose, PosedPolyhedron& out) const;
+
+ private:
+  void finish();  // edges, edge directions, centre and radius from vertices and faces
+  std::vector<Vec3> vertices_;
+  std::vector<Vec3> face_normals_;
+  std::vector<double> face_offsets_;
+  std::vector<int> face_start_;
+  std::vector<int> face_vertices_;
+  std::vector<std::array<std::uint8_t, 2>> edges_;
+  std::vector<Vec3> edge_dirs_;
+  Vec3 centre_ = Vec3::Zero();
+  double radius_m_ = 0.0;
+};
+
+// Global-frame copy: vertex coordinates as structure of arrays for the support-function loops.
+struct PosedPolyhedron {
+  const ConvexPolyhedron* shape = nullptr;  // topology (edges) lives in the body-frame shape
+  int num_vertices = 0;
+  int num_faces = 0;
+  int num_edge_dirs = 0;
+  alignas(32) std::array<double, kMaxPolyVertices> x{};
+  alignas(32) std::array<double, kMaxPolyVertices> y{};
+  alignas(32) std::array<double, kMaxPolyVertices> z{};
+  std::array<Vec3, kMaxPolyFaces> face_normal;
+  std::array<Vec3, kMaxPolyEdgeDirections> edge_dir;
+  Vec3 centre = Vec3::Zero();
+  double radius_m = 0.0;
+
+  Vec3 vertex(int i) const { return Vec3(x[i], y[i], z[i]); }
+  // max over vertices of n . v (the support value) and min of the same.
+  double max_dot(const Vec3& n) const {
+    double m = -1e300;
+    for (int i = 0; i < num_vertices; ++i) {
+      const double s = n.x() * x[i] + n.y() * y[i] + n.z() * z[i];
+      m = s > m ? s : m;
+    }
+    return m;
+  }
+  double min_dot(const Vec3& n) const {
+    double m = 1e300;
+    for (int i = 0; i < num_vertices; ++i) {
+      const double s = n.x() * x[i] + n.y() * y[i] + n.z() * z[i];
+      m = s < m ? s : m;
+    }
+    return m;
+  }
+};
+
+}  // namespace icesim::core

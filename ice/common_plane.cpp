@@ -1,0 +1,241 @@
+#include "ice/common_plane.hpp"
+
+#include <array>
+#include <cmath>
+
+namespace icesim::ice {
+
+using core::PosedPolyhedron;
+using core::Vec3;
+
+namespace {
+
+constexpr int kMaxSectionPoints = core::kMaxPolyVertices + core::kMaxPolyEdges;
+
+struct P2 {
+  double u, w;
+};
+
+double cross2(const P2& o, const P2& a, const P2& b) {
+  return (a.u - o.u) * (b.w - o.w) - (a.w - o.w) * (b.u - o.u);
+}
+
+// Convex hull (Andrew's monotone chain) of pts[0..n) in place; returns the hull size, CCW.
+int convex_hull_2d(P2* pts, int n, P2* out) {
+  // Insertion sort: the point counts are small (a few to a few tens).
+  for (int i = 1; i < n; ++i) {
+    const P2 p = pts[i];
+    int j = i - 1;
+    while (j >= 0 && (pts[j].u > p.u || (pts[j].u == p.u && pts[j].w > p.w))) {
+      pts[j + 1] = pts[j];
+      --j;
+    }
+    pts[j + 1] = p;
+  }
+  if (n < 3) {
+    for (int i = 0; i < n; ++i) out[i] = pts[i];
+    return n;
+  }
+  int k = 0;
+  for (int i = 0; i < n; ++i) {
+    while (k >= 2 && cross2(out[k - 2], out[k - 1], pts[i]) <= 0.0) --k;
+    out[k++] = pts[i];
+  }
+  for (int i = n - 2, t = k + 1; i >= 0; --i) {
+    while (k >= t && cross2(out[k - 2], out[k - 1], pts[i]) <= 0.0) --k;
+    out[k++] = pts[i];
+  }
+  return k - 1;
+}
+
+// Projection on the plane basis (u, w) of the part of body p on the side sign*(n.x - h) >= 0 of
+// the plane n.x = h: its vertices there plus the crossings of its edges with the plane.
+int penetrating_section(const PosedPolyhedron& p, const Vec3& n, double h, double sign,
+                        const Vec3& u, const Vec3& w, double tol, P2* hull) {
+  std::array<double, core::kMaxPolyVertices> s;
+  std::array<P2, kMaxSectionPoints> pts;
+  int m = 0;
+  for (int i = 0; i < p.num_vertices; ++i) {
+    s[i] = sign * (n.x() * p.x[i] + n.y() * p.y[i] + n.z() * p.z[i] - h);
+    if (s[i] >= -tol) {
+      const Vec3 v = p.vertex(i);
+      pts[m++] = P2{u.dot(v), w.dot(v)};
+    }
+  }
+  for (const auto& e : p.shape->edges()) {
+    const double s0 = s[e[0]], s1 = s[e[1]];
+    if ((s0 > tol && s1 < -tol) || (s0 < -tol && s1 > tol)) {
+      const double t = s0 / (s0 - s1);
+      const Vec3 v = p.vertex(e[0]) + t * (p.vertex(e[1]) - p.vertex(e[0]));
+      pts[m++] = P2{u.dot(v), w.dot(v)};
+    }
+  }
+  return convex_hull_2d(pts.data(), m, hull);
+}
+
+// Sutherland-Hodgman clip of convex polygon a (CCW) by convex polygon b (CCW); returns size.
+int clip_convex(const P2* a, int na, const P2* b, int nb, P2* out) {
+  std::array<P2, 2 * kMaxSectionPoints> buf1, buf2;
+  P2* cur = buf1.data();
+  P2* nxt = buf2.data();
+  int nc = na;
+  for (int i = 0; i < na; ++i) cur[i] = a[i];
+  for (int e = 0; e < nb && nc > 0; ++e) {
+    const P2& p0 = b[e];
+    const P2& p1 = b[(e + 1) % nb];
+    int nn = 0;
+    for (int i = 0; i < nc; ++i) {
+      const P2& c = cur[i];
+      const P2& d = cur[(i + 1) % nc];
+      const double sc = cross2(p0, p1, c), sd = cross2(p0, p1, d);
+      if (sc >= 0.0) nxt[nn++] = c;
+      if ((sc >= 0.0) != (sd >= 0.0)) {
+        const double t = sc / (sc - sd);
+        nxt[nn++] = P2{c.u + t * (d.u - c.u), c.w + t * (d.w - c.w)};
+      }
+    }
+    std::swap(cur, nxt);
+    nc = nn;
+  }
+  for (int i = 0; i < nc; ++i) out[i] = cur[i];
+  return nc;
+}
+
+// Area and centroid of a polygon (shoelace formula).
+double polygon_area_centroid(const P2* p, int n, P2& centroid) {
+  double a2 = 0.0, cu = 0.0, cw = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const P2& p0 = p[i];
+    const P2& p1 = p[(i + 1) % n];
+    const double c = p0.u * p1.w - p1.u * p0.w;
+    a2 += c;
+    cu += (p0.u + p1.u) * c;
+    cw += (p0.w + p1.w) * c;
+  }
+  if (std::abs(a2) > 0.0) centroid = P2{cu / (3.0 * a2), cw / (3.0 * a2)};
+  return 0.5 * a2;
+}
+
+void plane_basis(const Vec3& n, Vec3& u, Vec3& w) {
+  const Vec3 t = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  u = n.cross(t).normalized();
+  w = n.cross(u);
+}
+
+// Contact area and point from the two penetrating sections on the plane normal n.
+void contact_region(const P2* pa, int na, const P2* pb, int nb, const Vec3& n, const Vec3& u,
+                    const Vec3& w, CommonPlaneResult& r) {
+  std::array<P2, 2 * kMaxSectionPoints> inter;
+  const int ni = (na >= 3 && nb >= 3) ? clip_convex(pa, na, pb, nb, inter.data()) : 0;
+  P2 c{0.0, 0.0};
+  double area = ni >= 3 ? polygon_area_centroid(inter.data(), ni, c) : 0.0;
+  if (!(area > 0.0)) {
+    // Degenerate region (edge-edge or vertex contact): the mean of both sections' points.
+    area = 0.0;
+    c = P2{0.0, 0.0};
+    const int m = na + nb;
+    for (int i = 0; i < na; ++i) c = P2{c.u + pa[i].u / m, c.w + pa[i].w / m};
+    for (int i = 0; i < nb; ++i) c = P2{c.u + pb[i].u / m, c.w + pb[i].w / m};
+  }
+  r.area_m2 = area;
+  r.point = r.plane_offset_m * n + c.u * u + c.w * w;
+}
+
+struct Search {
+  const PosedPolyhedron& a;
+  const PosedPolyhedron& b;
+  double best_gap = -1e300;
+  Vec3 best_n = Vec3::UnitX();
+  // Returns true if n separates the bodies (the search can stop).
+  bool consider(const Vec3& n) {
+    const double g = b.min_dot(n) - a.max_dot(n);
+    if (g > best_gap) {
+      best_gap = g;
+      best_n = n;
+    }
+    return g > 0.0;
+  }
+};
+
+}  // namespace
+
+CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& b,
+                               const Vec3* warm_normal, const CommonPlaneOptions& options) {
+  // By the separating-axis theorem for convex polyhedra, the maximum of g over all directions is
+  // attained, when the bodies overlap, at a face normal of the Minkowski difference A - B: a face
+  // normal of A, a reversed face normal of B, or a cross product of an edge direction of A with
+  // one of B (Gottschalk et al. 1996, OBBTree, SIGGRAPH; the same set FCP searches). Taking the
+  // best of these candidates gives the exact common plane; a separating candidate ends the search.
+  CommonPlaneResult r;
+  Search s{a, b};
+  const Vec3 ab = b.centre - a.centre;
+  const double cone = warm_normal ? options.warm_cone_cos : -2.0;
+  const Vec3 n0 = warm_normal ? warm_normal->normalized() : Vec3::Zero();
+  if (warm_normal && s.consider(n0)) return r;
+  for (int f = 0; f < a.num_faces; ++f) {
+    const Vec3& n = a.face_normal[f];
+    if ((!warm_normal || n.dot(n0) >= cone) && s.consider(n)) return r;
+  }
+  for (int f = 0; f < b.num_faces; ++f) {
+    const Vec3 n = -b.face_normal[f];
+    if ((!warm_normal || n.dot(n0) >= cone) && s.consider(n)) return r;
+  }
+  for (int i = 0; i < a.num_edge_dirs; ++i) {
+    for (int j = 0; j < b.num_edge_dirs; ++j) {
+      Vec3 n = a.edge_dir[i].cross(b.edge_dir[j]);
+      const double len2 = n.squaredNorm();
+      if (len2 < 1e-12) continue;  // parallel edges: covered by the face normals
+      n /= std::sqrt(len2);
+      // Orient from A to B (Gottschalk et al. 1996 orient by the centre-to-centre vector).
+      if (warm_normal ? n.dot(n0) < 0.0 : n.dot(ab) < 0.0) n = -n;
+      if ((!warm_normal || n.dot(n0) >= cone) && s.consider(n)) return r;
+    }
+  }
+  const Vec3 n = s.best_n;
+  const double ha = a.max_dot(n), hb = b.min_dot(n);
+  r.normal = n;
+  r.depth_m = ha - hb;
+  r.plane_offset_m = 0.5 * (ha + hb);  // the plane bisects the overlap (Hopkins' common plane)
+  if (!(r.depth_m > 0.0)) return r;
+  r.in_contact = true;
+  Vec3 u, w;
+  plane_basis(n, u, w);
+  const double tol = 1e-12 * (a.radius_m + b.radius_m);
+  std::array<P2, kMaxSectionPoints + 1> pa, pb;
+  // A's part beyond B's support plane and B's part beyond A's, projected on the common plane.
+  const int na = penetrating_section(a, n, hb, +1.0, u, w, tol, pa.data());
+  const int nb = penetrating_section(b, n, ha, -1.0, u, w, tol, pb.data());
+  contact_region(pa.data(), na, pb.data(), nb, n, u, w, r);
+  return r;
+}
+
+CommonPlaneResult common_plane_triangle(const Vec3& t0, const Vec3& t1, const Vec3& t2, int panel,
+                                        const PosedPolyhedron& b) {
+  CommonPlaneResult r;
+  r.panel = panel;
+  Vec3 n = (t1 - t0).cross(t2 - t0);
+  const double len = n.norm();
+  if (!(len > 0.0)) return r;  // degenerate panel
+  n /= len;
+  const double ha = n.dot(t0);
+  const double hb = b.min_dot(n);
+  r.normal = n;
+  r.depth_m = ha - hb;
+  r.plane_offset_m = 0.5 * (ha + hb);
+  // No contact unless B is on the water side and straddles the panel's plane: a body wholly
+  // behind the plane belongs to panels on another side of the hull.
+  if (!(r.depth_m > 0.0) || !(b.max_dot(n) > ha)) return r;
+  Vec3 u, w;
+  plane_basis(n, u, w);
+  std::array<P2, 3> tri{P2{u.dot(t0), w.dot(t0)}, P2{u.dot(t1), w.dot(t1)},
+                        P2{u.dot(t2), w.dot(t2)}};
+  // (u, w, n) is right-handed and the triangle is CCW about n, so tri is CCW in (u, w).
+  std::array<P2, kMaxSectionPoints + 1> pb;
+  const double tol = 1e-12 * b.radius_m;
+  const int nb = penetrating_section(b, n, ha, -1.0, u, w, tol, pb.data());
+  contact_region(tri.data(), 3, pb.data(), nb, n, u, w, r);
+  r.in_contact = r.area_m2 > 0.0;
+  return r;
+}
+
+}  // namespace icesim::ice

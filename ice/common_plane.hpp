@@ -1,0 +1,44 @@
+#pragma once
+// Common-plane contact detection between convex polyhedra (Hopkins' common plane; the fast
+// common-plane idea of Nezami et al. 2004, "A fast contact detection algorithm for 3-D discrete
+// element method", Computers and Geotechnics 31:575-587) and between a convex body and one hull
+// triangle. The common plane's normal n (from A to B) maximises the gap
+//   g(n) = min_{b in B} n.b - max_{a in A} n.a,
+// so that for separated bodies g > 0, and for overlapping bodies -g is the overlap depth d (the
+// minimum translation distance, the same quantity GJK/EPA returns). The plane lies midway between
+// the two support planes. Everything runs in fixed-capacity stack buffers: no allocation.
+#include "core/convex_polyhedron.hpp"
+#include "core/types.hpp"
+
+namespace icesim::ice {
+
+struct CommonPlaneResult {
+  bool in_contact = false;
+  double depth_m = 0.0;  // overlap d > 0 in contact; otherwise -gap (<= 0) or 0 if unknown
+  double area_m2 = 0.0;  // contact area A_c projected on the common plane
+  core::Vec3 normal = core::Vec3::UnitX();  // unit, from A to B (the push on B is +normal)
+  core::Vec3 point = core::Vec3::Zero();    // centroid of the contact region, on the plane
+  double plane_offset_m = 0.0;              // the common plane is {x : normal . x = offset}
+  int panel = -1;                           // hull triangle hit (body-vs-triangle only)
+};
+
+struct CommonPlaneOptions {
+  // Warm start considers only candidate normals within this angle of the previous normal (cosine).
+  double warm_cone_cos = 0.5;
+};
+
+// Body A against body B. With warm_normal (the previous step's common-plane normal, A to B) the
+// search is restricted to candidate normals near it: near-O(1) per step for a persisting contact.
+CommonPlaneResult common_plane(const core::PosedPolyhedron& a, const core::PosedPolyhedron& b,
+                               const core::Vec3* warm_normal = nullptr,
+                               const CommonPlaneOptions& options = {});
+
+// Hull triangle (A, vertices counter-clockwise seen from the water side, so that its outward
+// normal points into the water) against a convex body B. The common plane is the triangle's plane
+// (per-triangle common plane); the contact area is the part of B's penetrating cross-section that
+// lies over the triangle, so a floe spanning several panels splits its area between them.
+CommonPlaneResult common_plane_triangle(const core::Vec3& t0, const core::Vec3& t1,
+                                        const core::Vec3& t2, int panel,
+                                        const core::PosedPolyhedron& b);
+
+}  // namespace icesim::ice

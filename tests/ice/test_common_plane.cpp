@@ -1,0 +1,287 @@
+// Common-plane detection: depth and normal against libccd's GJK+EPA penetration on random prism
+// pairs, separation, warm versus cold start, exact areas, and the body-versus-triangle case.
+#include <ccd/ccd.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/convex_polyhedron.hpp"
+#include "core/errors.hpp"
+#include "ice/common_plane.hpp"
+#include "tests/ice/random_shapes.hpp"
+
+namespace icesim::ice {
+namespace {
+
+using core::ConvexPolyhedron;
+using core::Pose;
+using core::PosedPolyhedron;
+using core::Vec3;
+
+void ccd_support(const void* obj, const ccd_vec3_t* dir, ccd_vec3_t* out) {
+  const auto* p = static_cast<const PosedPolyhedron*>(obj);
+  const Vec3 d(ccdVec3X(dir), ccdVec3Y(dir), ccdVec3Z(dir));
+  int best = 0;
+  double bs = -1e300;
+  for (int i = 0; i < p->num_vertices; ++i) {
+    const double s = d.dot(p->vertex(i));
+    if (s > bs) {
+      bs = s;
+      best = i;
+    }
+  }
+  ccdVec3Set(out, p->x[best], p->y[best], p->z[best]);
+}
+
+void ccd_center(const void* obj, ccd_vec3_t* c) {
+  const auto* p = static_cast<const PosedPolyhedron*>(obj);
+  ccdVec3Set(c, p->centre.x(), p->centre.y(), p->centre.z());
+}
+
+ccd_t make_ccd() {
+  ccd_t c;
+  CCD_INIT(&c);
+  c.support1 = ccd_support;
+  c.support2 = ccd_support;
+  c.center1 = ccd_center;
+  c.center2 = ccd_center;
+  c.max_iterations = 1000;
+  c.epa_tolerance = 1e-12;
+  c.dist_tolerance = 1e-12;
+  return c;
+}
+
+struct Pair {
+  ConvexPolyhedron a, b;
+  Pose pa, pb;
+  PosedPolyhedron wa, wb;
+};
+
+// B placed along a random direction at the touching distance (found by bisection with libccd's GJK
+// intersection test, independent of the code under test) minus `overlap` (plus if negative).
+Pair make_pair(testing::Rng& rng, double overlap) {
+  Pair p{testing::random_prism(rng), testing::random_prism(rng), {}, {}, {}, {}};
+  p.pa.orientation = rng.rotation();
+  p.pa.position = Vec3(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-1, 1));
+  p.pb.orientation = rng.rotation();
+  p.a.transform_into(p.pa, p.wa);
+  const Vec3 u = rng.unit_vector();
+  const ccd_t c = make_ccd();
+  const auto place = [&](double s) {
+    // Put B's centre at A's centre + s u.
+    p.pb.position = Vec3::Zero();
+    p.b.transform_into(p.pb, p.wb);
+    p.pb.position = p.wa.centre + s * u - p.wb.centre;
+    p.b.transform_into(p.pb, p.wb);
+  };
+  double lo = 0.0, hi = p.a.bounding_radius_m() + p.b.bounding_radius_m() + 1e-6;
+  for (int it = 0; it < 80; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    place(mid);
+    (ccdGJKIntersect(&p.wa, &p.wb, &c) ? lo : hi) = mid;
+  }
+  place(lo - overlap);
+  return p;
+}
+
+// EPA on these well-conditioned shapes converges to about 1e-9 m (its tolerance is relative to
+// the polytope distances, and the expansion stops on the plane it can no longer improve); our
+// answer is exact up to round-off, so a 1e-7 m band (1e-7 of the ~1 m body size) is a real test.
+constexpr double kDepthTol = 1e-7;
+
+TEST(CommonPlane, DepthAndNormalAgreeWithLibccdEpaOn300RandomPrismPairs) {
+  testing::Rng rng(20241214);
+  const ccd_t c = make_ccd();
+  double max_err = 0.0, min_dot = 1.0;
+  int compared = 0;
+  for (int k = 0; k < 300; ++k) {
+    const double overlap = rng.uniform(0.002, 0.05);
+    Pair p = make_pair(rng, overlap);
+    ccd_real_t depth;
+    ccd_vec3_t dir, pos;
+    ASSERT_EQ(ccdGJKPenetration(&p.wa, &p.wb, &c, &depth, &dir, &pos), 0) << "pair " << k;
+    const CommonPlaneResult r = common_plane(p.wa, p.wb);
+    ASSERT_TRUE(r.in_contact) << "pair " << k;
+    const double err = std::abs(r.depth_m - depth);
+    max_err = std::max(max_err, err);
+    EXPECT_LT(err, kDepthTol) << "pair " << k << " depth " << r.depth_m << " vs " << depth;
+    // EPA's direction is the minimum-translation direction: B moves by depth * dir to touch.
+    const Vec3 d(ccdVec3X(&dir), ccdVec3Y(&dir), ccdVec3Z(&dir));
+    const double dot = r.normal.dot(d.normalized());
+    min_dot = std::min(min_dot, dot);
+    EXPECT_GT(dot, 1.0 - 1e-6) << "pair " << k;
+    EXPECT_LE(r.depth_m, overlap + 1e-9);  // the MTD never exceeds the placing translation
+    EXPECT_GE(r.area_m2, 0.0);
+    ++compared;
+  }
+  EXPECT_EQ(compared, 300);
+  std::printf("[ measured ] max |d - d_EPA| = %.3g m, min n.n_EPA = %.12f\n", max_err, min_dot);
+}
+
+TEST(CommonPlane, SeparatedPairsReportNoContact) {
+  testing::Rng rng(7);
+  const ccd_t c = make_ccd();
+  for (int k = 0; k < 200; ++k) {
+    Pair p = make_pair(rng, -rng.uniform(1e-4, 0.05));
+    ASSERT_FALSE(ccdGJKIntersect(&p.wa, &p.wb, &c));
+    EXPECT_FALSE(common_plane(p.wa, p.wb).in_contact) << "pair " << k;
+  }
+}
+
+TEST(CommonPlane, WarmStartedPairThatSeparatesReportsNoContact) {
+  // A contact followed by a step that opens a gap: warm-started from the last contact normal.
+  testing::Rng rng(8);
+  const ccd_t c = make_ccd();
+  for (int k = 0; k < 200; ++k) {
+    Pair p = make_pair(rng, rng.uniform(1e-4, 0.01));
+    const CommonPlaneResult prev = common_plane(p.wa, p.wb);
+    ASSERT_TRUE(prev.in_contact);
+    // Moving B along the normal by more than the depth opens a gap of the excess.
+    p.pb.position += (prev.depth_m + rng.uniform(1e-5, 1e-3)) * prev.normal;
+    p.b.transform_into(p.pb, p.wb);
+    ASSERT_FALSE(ccdGJKIntersect(&p.wa, &p.wb, &c));
+    EXPECT_FALSE(common_plane(p.wa, p.wb, &prev.normal).in_contact) << "pair " << k;
+  }
+}
+
+TEST(CommonPlane, WarmStartAgreesWithColdStartAfterASmallMotion) {
+  testing::Rng rng(99);
+  int agreed = 0;
+  for (int k = 0; k < 200; ++k) {
+    Pair p = make_pair(rng, rng.uniform(0.005, 0.05));
+    const CommonPlaneResult prev = common_plane(p.wa, p.wb);
+    ASSERT_TRUE(prev.in_contact);
+    // One step of relative motion: ~1 mm and ~1 mrad.
+    p.pb.position += 1e-3 * rng.unit_vector();
+    p.pb.orientation = (Eigen::AngleAxisd(1e-3, rng.unit_vector()) * p.pb.orientation).normalized();
+    p.b.transform_into(p.pb, p.wb);
+    const CommonPlaneResult cold = common_plane(p.wa, p.wb);
+    const CommonPlaneResult warm = common_plane(p.wa, p.wb, &prev.normal);
+    ASSERT_EQ(cold.in_contact, warm.in_contact) << "pair " << k;
+    if (!cold.in_contact) continue;
+    EXPECT_NEAR(warm.depth_m, cold.depth_m, 1e-12) << "pair " << k;
+    EXPECT_GT(warm.normal.dot(cold.normal), 1.0 - 1e-12) << "pair " << k;
+    EXPECT_NEAR(warm.area_m2, cold.area_m2, 1e-9) << "pair " << k;
+    EXPECT_LT((warm.point - cold.point).norm(), 1e-9) << "pair " << k;
+    ++agreed;
+  }
+  EXPECT_GT(agreed, 150);
+}
+
+std::vector<Eigen::Vector2d> square(double half) {
+  return {{-half, -half}, {half, -half}, {half, half}, {-half, half}};
+}
+
+TEST(CommonPlane, FaceToFaceBoxesGiveExactDepthAreaAndPoint) {
+  const ConvexPolyhedron box = ConvexPolyhedron::from_prism(square(0.5), 0.0, 1.0);
+  PosedPolyhedron a, b;
+  box.transform_into(Pose{}, a);
+  Pose pb;
+  pb.position = Vec3(1.0 - 0.01, 0.3, 0.2);
+  box.transform_into(pb, b);
+  const CommonPlaneResult r = common_plane(a, b);
+  ASSERT_TRUE(r.in_contact);
+  EXPECT_NEAR(r.depth_m, 0.01, 1e-14);
+  EXPECT_NEAR(r.normal.x(), 1.0, 1e-14);
+  EXPECT_NEAR(r.plane_offset_m, 0.495, 1e-14);
+  // Overlap of the faces: y in [-0.2, 0.5], z in [0.2, 1.0].
+  EXPECT_NEAR(r.area_m2, 0.7 * 0.8, 1e-13);
+  EXPECT_LT((r.point - Vec3(0.495, 0.15, 0.6)).norm(), 1e-13);
+}
+
+TEST(CommonPlane, CornerIntoFaceAreaGrowsAsDepthSquared) {
+  // A cube standing on a vertex (its diagonal along z) pressed into a flat slab: the cross-section
+  // of the corner at depth h below the apex is an equilateral triangle of area (3 sqrt 3 / 2) h^2,
+  // and the contact region is the corner's part beyond the slab projected on the plane.
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 8; ++i) pts.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+  const ConvexPolyhedron cube = ConvexPolyhedron::from_points(pts);
+  EXPECT_EQ(cube.num_vertices(), 8);
+  EXPECT_EQ(cube.num_faces(), 6);
+  EXPECT_EQ(cube.num_edges(), 12);
+  const ConvexPolyhedron slab = ConvexPolyhedron::from_prism(square(5.0), -1.0, 0.0);
+  Pose pc;
+  // Rotate the diagonal (1,1,1) onto -z so that vertex 0 is the lowest point.
+  pc.orientation = core::Quat::FromTwoVectors(Vec3(1, 1, 1).normalized(), Vec3(0, 0, 1));
+  const double h = 0.02;
+  PosedPolyhedron a, b;
+  slab.transform_into(Pose{}, a);
+  pc.position = Vec3(0, 0, -h);
+  cube.transform_into(pc, b);
+  const CommonPlaneResult r = common_plane(a, b);
+  ASSERT_TRUE(r.in_contact);
+  EXPECT_NEAR(r.depth_m, h, 1e-14);
+  EXPECT_NEAR(r.normal.z(), 1.0, 1e-12);
+  // Cube corner: the section at distance h from the apex along the diagonal has side sqrt(6) h.
+  EXPECT_NEAR(r.area_m2, (3.0 * std::sqrt(3.0) / 2.0) * h * h, 1e-14);
+  EXPECT_NEAR(r.point.x(), 0.0, 1e-12);
+  EXPECT_NEAR(r.point.y(), 0.0, 1e-12);
+}
+
+TEST(CommonPlane, HullFromPointsDropsInteriorPointsAndSatisfiesEuler) {
+  testing::Rng rng(3);
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 16; ++i) pts.push_back(rng.unit_vector());
+  for (int i = 0; i < 10; ++i) pts.push_back(rng.unit_vector() * 0.5);  // interior
+  const ConvexPolyhedron p = ConvexPolyhedron::from_points(pts);
+  EXPECT_EQ(p.num_vertices(), 16);
+  EXPECT_EQ(p.num_vertices() - p.num_edges() + p.num_faces(), 2);  // Euler's formula
+  for (const Vec3& q : pts) {
+    for (int f = 0; f < p.num_faces(); ++f) {
+      EXPECT_LE(p.face_normals()[f].dot(q) - p.face_offsets()[f], 1e-9);
+    }
+  }
+  EXPECT_THROW(
+      ConvexPolyhedron::from_points({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(1, 1, 0)}),
+      core::InputError);
+  EXPECT_THROW(ConvexPolyhedron::from_prism(square(1.0), 0.0, -1.0), core::InputError);
+  std::vector<Eigen::Vector2d> cw = square(1.0);
+  std::reverse(cw.begin(), cw.end());
+  EXPECT_THROW(ConvexPolyhedron::from_prism(cw, 0.0, 1.0), core::InputError);
+}
+
+TEST(CommonPlane, TransformMatchesPoseToGlobal) {
+  testing::Rng rng(5);
+  const ConvexPolyhedron p = testing::random_prism(rng);
+  Pose pose;
+  pose.orientation = rng.rotation();
+  pose.position = Vec3(1, -2, 3);
+  PosedPolyhedron w;
+  p.transform_into(pose, w);
+  for (int i = 0; i < p.num_vertices(); ++i) {
+    EXPECT_LT((w.vertex(i) - pose.to_global(p.vertices()[i])).norm(), 1e-14);
+  }
+  EXPECT_LT((w.centre - pose.to_global(p.centre())).norm(), 1e-14);
+}
+
+TEST(CommonPlane, FloeOnHullTriangleReportsPanelDepthAndClippedArea) {
+  const ConvexPolyhedron floe = ConvexPolyhedron::from_prism(square(1.0), 0.0, 1.0);  // 2x2x1
+  const Vec3 t0(-10, -10, 0), t1(10, -10, 0), t2(0, 10, 0);  // normal +z (water side up)
+  PosedPolyhedron b;
+  Pose p;
+  p.position = Vec3(0, 0, -0.05);
+  floe.transform_into(p, b);
+  CommonPlaneResult r = common_plane_triangle(t0, t1, t2, 17, b);
+  ASSERT_TRUE(r.in_contact);
+  EXPECT_EQ(r.panel, 17);
+  EXPECT_NEAR(r.depth_m, 0.05, 1e-14);
+  EXPECT_NEAR(r.area_m2, 4.0, 1e-12);
+  EXPECT_LT((r.point - Vec3(0, 0, -0.025)).norm(), 1e-12);
+  // Straddling the panel edge y = -10: half of the footprint lies over this panel.
+  p.position = Vec3(0, -10, -0.05);
+  floe.transform_into(p, b);
+  r = common_plane_triangle(t0, t1, t2, 17, b);
+  ASSERT_TRUE(r.in_contact);
+  EXPECT_NEAR(r.area_m2, 2.0, 1e-12);
+  EXPECT_NEAR(r.point.y(), -9.5, 1e-12);
+  // Beside the panel, above it, or wholly behind its plane: no contact.
+  for (const Vec3& pos : {Vec3(0, -12, -0.05), Vec3(0, 0, 0.01), Vec3(0, 0, -3.0)}) {
+    p.position = pos;
+    floe.transform_into(p, b);
+    EXPECT_FALSE(common_plane_triangle(t0, t1, t2, 17, b).in_contact) << pos.transpose();
+  }
+}
+
+}  // namespace
+}  // namespace icesim::ice

@@ -1,0 +1,344 @@
+// Contact laws: head-on restitution against the analytic linear spring-dashpot result, momentum,
+// the plastic cap, stick/slip, history safety under trial evaluations, Hertz force-depth law,
+// hysteretic restitution, and the stable step.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/errors.hpp"
+#include "ice/contact_law.hpp"
+#include "ice/stable_step.hpp"
+
+namespace icesim::ice {
+namespace {
+
+using core::Vec3;
+constexpr double kPi = std::numbers::pi;
+
+struct Collision {
+  double restitution;
+  double momentum_error;  // |p_end - p_start| / (m1 |v1| + m2 |v2|) at the start
+  int steps;
+};
+
+// Two bodies on the x axis, A at x1 moving +x, B at x2 moving -x, in contact while x1 + gap > x2.
+// Classical RK4 with the law evaluated at each trial stage from the committed history; the history
+// is committed once per accepted step with the end-of-step state.
+Collision collide(const ContactLaw& law, double m1, double m2, double v1, double v2, double dt) {
+  const double meff = m1 * m2 / (m1 + m2);
+  double x1 = 0.0, x2 = 1.0 + 1e-9;  // surfaces at x1 + 0.5 and x2 - 0.5: start just apart
+  ContactHistoryState h;
+  const double p0 = m1 * v1 + m2 * v2;
+  const double v1_0 = v1, v2_0 = v2;
+  const double vrel0 = v2 - v1;
+  const auto force_on_a = [&](double ax1, double ax2, double av1, double av2, double tau) {
+    ContactKinematics k;
+    k.depth_m = (ax1 + 0.5) - (ax2 - 0.5);
+    k.area_m2 = 1e9;  // no plastic cap here
+    k.normal = Vec3::UnitX();
+    k.relative_velocity_m_s = Vec3(av2 - av1, 0, 0);
+    k.effective_mass_kg = meff;
+    k.effective_radius_m = 0.5;
+    k.dt_s = tau;
+    return evaluate_contact(law, k, h);
+  };
+  int steps = 0;
+  bool touched = false;
+  for (; steps < 10000000; ++steps) {
+    // RK4 stages on (x1, x2, v1, v2).
+    const auto acc = [&](double a1, double a2, double b1, double b2, double tau) {
+      const double f = force_on_a(a1, a2, b1, b2, tau).force_on_a_n.x();
+      return std::pair<double, double>(f / m1, -f / m2);
+    };
+    const auto [a1k1, a2k1] = acc(x1, x2, v1, v2, 0.0);
+    const auto [a1k2, a2k2] = acc(x1 + 0.5 * dt * v1, x2 + 0.5 * dt * v2, v1 + 0.5 * dt * a1k1,
+                                  v2 + 0.5 * dt * a2k1, 0.5 * dt);
+    const auto [a1k3, a2k3] =
+        acc(x1 + 0.5 * dt * (v1 + 0.5 * dt * a1k1), x2 + 0.5 * dt * (v2 + 0.5 * dt * a2k1),
+            v1 + 0.5 * dt * a1k2, v2 + 0.5 * dt * a2k2, 0.5 * dt);
+    const auto [a1k4, a2k4] =
+        acc(x1 + dt * (v1 + 0.5 * dt * a1k2), x2 + dt * (v2 + 0.5 * dt * a2k2), v1 + dt * a1k3,
+            v2 + dt * a2k3, dt);
+    x1 += dt * (v1 + dt * (a1k1 + a1k2 + a1k3) / 6.0);
+    x2 += dt * (v2 + dt * (a2k1 + a2k2 + a2k3) / 6.0);
+    v1 += dt * (a1k1 + 2 * a1k2 + 2 * a1k3 + a1k4) / 6.0;
+    v2 += dt * (a2k1 + 2 * a2k2 + 2 * a2k3 + a2k4) / 6.0;
+    commit_history(h, force_on_a(x1, x2, v1, v2, dt));
+    const double depth = (x1 + 0.5) - (x2 - 0.5);
+    touched = touched || depth > 0.0;
+    if (touched && depth < 0.0) break;
+  }
+  const double p1 = m1 * v1 + m2 * v2;
+  return {(v2 - v1) / -vrel0, std::abs(p1 - p0) / (m1 * std::abs(v1_0) + m2 * std::abs(v2_0)),
+          steps};
+}
+
+// Restitution of a linear spring-dashpot whose force is not allowed to become attractive: the
+// contact ends when k d + c d' = 0, before the overlap closes (Schwager & Poeschel 2007, Phys.
+// Rev. E 75:051304 / Granular Matter 9:465, eq. for the "no-attraction" case):
+//   e = exp(-(zeta/sqrt(1-zeta^2)) (pi - atan(2 zeta sqrt(1-zeta^2) / (1 - 2 zeta^2))))
+// The classical e = exp(-zeta pi / sqrt(1-zeta^2)) counts the tensile end of the contact too.
+double restitution_no_tension(double zeta) {
+  const double s = std::sqrt(1.0 - zeta * zeta);
+  return std::exp(-(zeta / s) * (kPi - std::atan(2.0 * zeta * s / (1.0 - 2.0 * zeta * zeta))));
+}
+double restitution_classical(double zeta) {
+  return std::exp(-zeta * kPi / std::sqrt(1.0 - zeta * zeta));
+}
+
+TEST(ViscoelasticPlastic, HeadOnRestitutionMatchesAnalyticLinearSpringDashpot) {
+  const double m1 = 1000.0, m2 = 3000.0, meff = m1 * m2 / (m1 + m2), k = 1e6;
+  const double t_contact = kPi / std::sqrt(k / meff);
+  for (double zeta : {0.02, 0.1, 0.3}) {
+    ViscoelasticPlasticLaw law;
+    law.params.normal_stiffness_n_m = k;
+    law.params.normal_damping_n_s_m = zeta * 2.0 * std::sqrt(k * meff);  // zeta = c/(2 sqrt(k m))
+    law.params.compressive_strength_pa = 1e9;
+    law.params.validate();
+    const Collision c = collide(law, m1, m2, 1.0, -0.5, t_contact / 20000.0);
+    const double e_exact = restitution_no_tension(zeta);
+    // RK4 is 4th order in smooth phases; the force switches on and off inside a step, which leaves
+    // an O(dt) error of ~ (dt / t_contact) ~ 5e-5 in e: 1e-4 is the justified band.
+    EXPECT_NEAR(c.restitution, e_exact, 1e-4) << "zeta " << zeta;
+    // The classical value differs by the tensile tail, which the law excludes (never attractive).
+    EXPECT_LT(std::abs(c.restitution - restitution_classical(zeta)),
+              std::abs(e_exact - restitution_classical(zeta)) + 1e-4);
+    // Forces are equal and opposite: total momentum is conserved to round-off over ~20000 steps.
+    EXPECT_LT(c.momentum_error, 1e-12) << "zeta " << zeta;
+    std::printf(
+        "[ measured ] zeta %.2f: e_sim %.6f, e_no_tension %.6f, e_classical %.6f, "
+        "|dp|/p %.2g\n",
+        zeta, c.restitution, e_exact, restitution_classical(zeta), c.momentum_error);
+  }
+}
+
+TEST(ViscoelasticPlastic, UndampedContactIsElastic) {
+  ViscoelasticPlasticLaw law;
+  law.params.normal_damping_n_s_m = 0.0;
+  law.params.compressive_strength_pa = 1e9;
+  const Collision c = collide(law, 500.0, 500.0, 0.7, 0.0, 1e-5);
+  EXPECT_NEAR(c.restitution, 1.0, 1e-4);
+}
+
+TEST(ViscoelasticPlastic, SlowCrushingIsCappedAtStrengthTimesArea) {
+  ViscoelasticPlasticLaw law;
+  law.params.normal_stiffness_n_m = 1e8;
+  law.params.normal_damping_n_s_m = 1e5;
+  law.params.compressive_strength_pa = 1.5e6;
+  ContactHistoryState h;
+  int capped = 0;
+  for (int i = 1; i <= 200; ++i) {
+    ContactKinematics k;
+    k.depth_m = 1e-4 * i;                         // crushing at 1 mm/s, dt = 0.1 s
+    k.area_m2 = 0.4 * k.depth_m;                  // a wedge edge: the area grows with depth
+    k.relative_velocity_m_s = Vec3(-1e-3, 0, 0);  // approaching along the normal +x
+    k.dt_s = 0.1;
+    const ContactForce f = law.evaluate(k, h);
+    const double elastic = 1e8 * k.depth_m + 1e5 * 1e-3;
+    const double cap = 1.5e6 * k.area_m2;
+    EXPECT_DOUBLE_EQ(f.normal_force_n, std::min(elastic, cap));
+    EXPECT_EQ(f.plastic, elastic > cap);
+    EXPECT_NEAR(f.force_on_a_n.x(), -f.normal_force_n, 1e-9);
+    capped += f.plastic;
+    commit_history(h, f);
+  }
+  EXPECT_GT(capped, 150);  // elastic 1e8 d beats 6e5 d as soon as d > 0: slow crushing is plastic
+}
+
+TEST(ViscoelasticPlastic, NeverAttractive) {
+  ViscoelasticPlasticLaw law;
+  ContactKinematics k;
+  k.depth_m = 1e-4;
+  k.area_m2 = 1.0;
+  k.relative_velocity_m_s = Vec3(10.0, 0, 0);  // separating fast: k d + c v_approach < 0
+  const ContactForce f = law.evaluate(k, {});
+  EXPECT_EQ(f.normal_force_n, 0.0);
+  EXPECT_EQ(f.force_on_a_n.norm(), 0.0);
+}
+
+TEST(Tangential, SticksBelowCoulombAndSlipsAtMuFn) {
+  ViscoelasticPlasticLaw law;
+  law.params.normal_stiffness_n_m = 1e6;
+  law.params.normal_damping_n_s_m = 0.0;
+  law.params.tangential_stiffness_n_m = 2e5;
+  law.params.friction = 0.5;
+  ContactHistoryState h;
+  const double fn = 1e6 * 1e-3;  // 1000 N: limit 500 N
+  const double vt = 0.01, dt = 1e-3;
+  for (int i = 1; i <= 400; ++i) {
+    ContactKinematics k;
+    k.depth_m = 1e-3;
+    k.area_m2 = 10.0;
+    k.relative_velocity_m_s = Vec3(0, vt, 0);  // B slides +y relative to A
+    k.dt_s = dt;
+    const ContactForce f = law.evaluate(k, h);
+    EXPECT_DOUBLE_EQ(f.normal_force_n, fn);
+    const double spring = 2e5 * vt * dt * i;  // accumulated elastic shear: k_ts * displacement
+    if (spring < 0.5 * fn - 1e-6) {
+      EXPECT_FALSE(f.sliding);
+      EXPECT_NEAR(f.tangential_force_n.y(), spring, 1e-9 * spring);  // A is dragged along +y
+    } else if (spring > 0.5 * fn + 1e-6) {
+      EXPECT_TRUE(f.sliding);
+      EXPECT_NEAR(f.tangential_force_n.norm(), 0.5 * fn, 1e-12 * fn);
+      EXPECT_GT(f.tangential_force_n.y(), 0.0);
+    }
+    EXPECT_NEAR(f.tangential_force_n.dot(k.normal), 0.0, 1e-12);
+    commit_history(h, f);
+  }
+  // Reversal after slip: the spring unloads elastically from mu Fn.
+  ContactKinematics k;
+  k.depth_m = 1e-3;
+  k.area_m2 = 10.0;
+  k.relative_velocity_m_s = Vec3(0, -vt, 0);
+  k.dt_s = dt;
+  EXPECT_NEAR(law.evaluate(k, h).tangential_force_n.y(), 500.0 - 2e5 * vt * dt, 1e-9);
+}
+
+TEST(Tangential, HistorySurvivesRepeatedTrialEvaluations) {
+  ViscoelasticPlasticLaw law;
+  ContactHistoryState h;
+  h.tangential_force_n = Vec3(0, 30.0, 0);
+  const ContactHistoryState before = h;
+  ContactKinematics k;
+  k.depth_m = 2e-3;
+  k.area_m2 = 1.0;
+  k.relative_velocity_m_s = Vec3(-0.1, 0.02, 0.01);
+  ContactForce first;
+  for (int stage = 0; stage < 8; ++stage) {
+    k.dt_s = 1e-4 * (stage % 4);  // RK stages at 0, dt/2, dt/2, dt, repeated (a rejected step)
+    const ContactForce f = law.evaluate(k, h);
+    EXPECT_EQ(h.tangential_force_n, before.tangential_force_n);
+    if (stage == 3) first = f;
+    if (stage == 7) {
+      EXPECT_EQ(f.tangential_force_n, first.tangential_force_n);
+    }
+  }
+  commit_history(h, first);
+  EXPECT_EQ(h.tangential_force_n, first.next.tangential_force_n);
+  EXPECT_NE(h.tangential_force_n, before.tangential_force_n);
+}
+
+TEST(Tangential, HistoryIsRotatedIntoTheNewTangentPlane) {
+  const Vec3 f(0, 40.0, 0);
+  const Vec3 n = Eigen::AngleAxisd(0.2, Vec3::UnitZ()) * Vec3::UnitX();  // normal turned 0.2 rad
+  const Vec3 r = rotate_into_tangent_plane(f, n);
+  EXPECT_NEAR(r.dot(n), 0.0, 1e-12);
+  EXPECT_NEAR(r.norm(), 40.0, 1e-12);
+  EXPECT_GT(r.y(), 0.0);
+}
+
+TEST(HertzMindlin, ForceDepthLawIsExact) {
+  HertzMindlinLaw law;
+  law.params.youngs_modulus_a_pa = 40e6;
+  law.params.youngs_modulus_b_pa = 40e6;
+  law.params.poisson_ratio_a = 0.3;
+  law.params.poisson_ratio_b = 0.3;
+  law.params.restitution = 0.2;
+  law.params.validate();
+  const double e_star = 40e6 / (2.0 * (1.0 - 0.09));  // equal materials: E/(2(1 - v^2))
+  EXPECT_NEAR(law.params.effective_youngs_modulus_pa(), e_star, 1e-6);
+  const double r_star = 0.15;
+  for (double d : {1e-6, 1e-5, 1e-4, 1e-3, 1e-2}) {
+    ContactKinematics k;
+    k.depth_m = d;
+    k.effective_radius_m = r_star;
+    k.effective_mass_kg = 10.0;
+    const ContactForce f = law.evaluate(k, {});
+    const double exact = (4.0 / 3.0) * e_star * std::sqrt(r_star) * std::pow(d, 1.5);
+    EXPECT_NEAR(f.normal_force_n, exact, 1e-14 * exact) << d;
+    // Damping: 2 sqrt(5/6) |beta| sqrt(S_n m*) times the approach speed.
+    k.relative_velocity_m_s = Vec3(-0.05, 0, 0);
+    const double beta = std::log(0.2) / std::sqrt(std::log(0.2) * std::log(0.2) + kPi * kPi);
+    const double sn = 2.0 * e_star * std::sqrt(r_star * d);
+    const double damp = -2.0 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(sn * 10.0) * 0.05;
+    EXPECT_NEAR(law.evaluate(k, {}).normal_force_n, exact + damp, 1e-12 * (exact + damp)) << d;
+  }
+}
+
+TEST(HertzMindlin, RollingFrictionOpposesRelativeSpin) {
+  HertzMindlinLaw law;
+  law.params.rolling_friction = 0.05;
+  ContactKinematics k;
+  k.depth_m = 1e-3;
+  k.effective_radius_m = 0.2;
+  k.relative_angular_velocity_rad_s = Vec3(0, 0, 3.0);
+  const ContactForce f = law.evaluate(k, {});
+  EXPECT_NEAR(f.torque_on_a_nm.z(), -0.05 * f.normal_force_n * 0.2, 1e-12 * f.normal_force_n);
+}
+
+TEST(HystereticLinear, RestitutionEqualsE) {
+  for (double e : {0.1, 0.2, 0.5, 0.9}) {
+    HystereticLinearLaw law;
+    law.params.loading_stiffness_n_m = 2e6;
+    law.params.restitution = e;
+    law.params.validate();
+    const double meff = 0.5 * 800.0;
+    const double t = kPi * std::sqrt(meff / 2e6);
+    const Collision c = collide(law, 800.0, 800.0, 0.8, -0.8, t / 20000.0);
+    // Walton-Braun: loading energy K_nl d^2/2 returns as (K_nl d)^2/(2 K_nu) = e^2 of it, so the
+    // rebound speed is e exactly; the O(dt) switch error at the turning point bounds the band.
+    EXPECT_NEAR(c.restitution, e, 2e-4) << e;
+    EXPECT_LT(c.momentum_error, 1e-12);
+  }
+}
+
+TEST(Params, ValidateNamesTheKey) {
+  ViscoelasticPlasticParams p;
+  p.normal_stiffness_n_m = -1.0;
+  try {
+    p.validate("contact.pairs[0]");
+    FAIL();
+  } catch (const core::InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("contact.pairs[0].normal_stiffness"), std::string::npos);
+  }
+  HertzMindlinParams h;
+  h.restitution = 0.0;
+  EXPECT_THROW(h.validate(), core::InputError);
+  HystereticLinearParams y;
+  y.restitution = 1.5;
+  EXPECT_THROW(y.validate(), core::InputError);
+}
+
+// Central difference (symplectic Euler) on a linear spring: stable exactly while w dt <= 2.
+double max_amplitude(double k, double m, double dt, int steps) {
+  double x = 1.0, v = 0.0, amax = 0.0;
+  for (int i = 0; i < steps; ++i) {
+    v += dt * (-k * x / m);
+    x += dt * v;
+    amax = std::max(amax, std::abs(x));
+  }
+  return amax;
+}
+
+TEST(StableStep, CriticalStepIsTheCentralDifferenceLimit) {
+  const double k = 3e6, m = 250.0;
+  const double dtc = critical_time_step_s(k, m);
+  EXPECT_NEAR(dtc, 2.0 / std::sqrt(k / m), 1e-15);
+  EXPECT_LT(max_amplitude(k, m, 0.99 * dtc, 5000), 20.0);
+  EXPECT_GT(max_amplitude(k, m, 1.01 * dtc, 5000), 1e6);
+  // Damping shortens the limit: zeta = 0.5 gives (sqrt(1.25) - 0.5) of the undamped value.
+  const double c = 0.5 * 2.0 * std::sqrt(k * m);
+  EXPECT_NEAR(critical_time_step_s(k, m, c), dtc * (std::sqrt(1.25) - 0.5), 1e-15);
+  // The field limit uses half the lightest floe's mass and the safety factor.
+  EXPECT_NEAR(stable_time_step_s(k, 2.0 * m, 0.0, {0.25}), 0.25 * dtc, 1e-15);
+}
+
+TEST(StableStep, RefusesAStepAboveTheLimitWithTheLimitInTheMessage) {
+  EXPECT_NO_THROW(require_stable_step(1e-4, 2e-4));
+  try {
+    require_stable_step(1e-3, 2.5e-4);
+    FAIL();
+  } catch (const core::InputError& err) {
+    const std::string msg = err.what();
+    EXPECT_NE(msg.find("integrator.step"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("0.00025"), std::string::npos) << msg;
+  }
+  EXPECT_THROW(critical_time_step_s(-1.0, 1.0), core::InputError);
+  EXPECT_THROW(StableStepParams{1.5}.validate(), core::InputError);
+  const ContactLaw hyst = HystereticLinearLaw{{1e6, 0.5, 1.0, 0.3}};
+  EXPECT_NEAR(max_normal_stiffness_n_m(hyst, 1.0, 1e-3), 4e6, 1e-6);
+}
+
+}  // namespace
+}  // namespace icesim::ice
