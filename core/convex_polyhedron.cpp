@@ -208,7 +208,10 @@ void ConvexPolyhedron::transform_into(const Pose& pose, PosedPolyhedron& out) co
     out.y[i] = g.y();
     out.z[i] = g.z();
   }
-  for (int f = 0; f < out.num_faces; ++f) out.face_normal[f] = r * face_normals_[f];
+  for (int f = 0; f < out.num_faces; ++f) {
+    out.face_normal[f] = r * face_normals_[f];
+    out.face_offset[f] = face_offsets_[f] + out.face_normal[f].dot(t);  // n.(R v + t)
+  }
   for (int e = 0; e < out.num_edge_dirs; ++e) out.edge_dir[e] = r * edge_dirs_[e];
   out.centre = r * centre_ + t;
   out.radius_m = radius_m_;

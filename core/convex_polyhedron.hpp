@@ -67,6 +67,7 @@ struct PosedPolyhedron {
   alignas(32) std::array<double, kMaxPolyVertices> y{};
   alignas(32) std::array<double, kMaxPolyVertices> z{};
   std::array<Vec3, kMaxPolyFaces> face_normal;
+  std::array<double, kMaxPolyFaces> face_offset{};  // face_normal[f] . x = face_offset[f]
   std::array<Vec3, kMaxPolyEdgeDirections> edge_dir;
   Vec3 centre = Vec3::Zero();
   double radius_m = 0.0;

@@ -146,9 +146,19 @@ struct Search {
   const PosedPolyhedron& b;
   double best_gap = -1e300;
   Vec3 best_n = Vec3::UnitX();
-  // Returns true if n separates the bodies (the search can stop).
-  bool consider(const Vec3& n) {
-    const double g = b.min_dot(n) - a.max_dot(n);
+  // Each returns true if its candidate separates the bodies (the search can stop).
+  bool consider(const Vec3& n) { return take(n, b.min_dot(n) - a.max_dot(n)); }
+  // A face normal of A: max over A is the face's own offset, one support loop is enough.
+  bool consider_face_a(int f) {
+    const Vec3& n = a.face_normal[f];
+    return take(n, b.min_dot(n) - a.face_offset[f]);
+  }
+  // A reversed face normal of B: min over B of -n_B . x is -offset.
+  bool consider_face_b(int f) {
+    const Vec3 n = -b.face_normal[f];
+    return take(n, -b.face_offset[f] - a.max_dot(n));
+  }
+  bool take(const Vec3& n, double g) {
     if (g > best_gap) {
       best_gap = g;
       best_n = n;
@@ -164,31 +174,48 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
   // By the separating-axis theorem for convex polyhedra, the maximum of g over all directions is
   // attained, when the bodies overlap, at a face normal of the Minkowski difference A - B: a face
   // normal of A, a reversed face normal of B, or a cross product of an edge direction of A with
-  // one of B (Gottschalk et al. 1996, OBBTree, SIGGRAPH; the same set FCP searches). Taking the
-  // best of these candidates gives the exact common plane; a separating candidate ends the search.
+  // one of B (Gottschalk et al. 1996, OBBTree, SIGGRAPH, sec. 4; the candidate planes FCP moves
+  // between). The best candidate is the exact common plane; a separating one ends the search.
+  // Warm start (Nezami et al. 2004: iterate from the previous common plane) keeps only candidates
+  // within a cone around the previous normal: the contact stays on its continuous branch, and a
+  // persisting contact costs a handful of candidates instead of all of them.
   CommonPlaneResult r;
   Search s{a, b};
   const Vec3 ab = b.centre - a.centre;
-  const double cone = warm_normal ? options.warm_cone_cos : -2.0;
-  const Vec3 n0 = warm_normal ? warm_normal->normalized() : Vec3::Zero();
-  if (warm_normal && s.consider(n0)) return r;
+  const bool warm = warm_normal != nullptr;
+  const Vec3 n0 = warm ? warm_normal->normalized() : Vec3::Zero();
+  const double cone = options.warm_cone_cos;
+  // An edge direction e can enter a candidate e x e' within the cone only if |e . n0| <= sin.
+  const double edge_band = std::sqrt(std::max(0.0, 1.0 - cone * cone));
+  if (warm && s.consider(n0)) return r;
   for (int f = 0; f < a.num_faces; ++f) {
-    const Vec3& n = a.face_normal[f];
-    if ((!warm_normal || n.dot(n0) >= cone) && s.consider(n)) return r;
+    if ((!warm || a.face_normal[f].dot(n0) >= cone) && s.consider_face_a(f)) return r;
   }
   for (int f = 0; f < b.num_faces; ++f) {
-    const Vec3 n = -b.face_normal[f];
-    if ((!warm_normal || n.dot(n0) >= cone) && s.consider(n)) return r;
+    if ((!warm || -b.face_normal[f].dot(n0) >= cone) && s.consider_face_b(f)) return r;
   }
+  std::array<int, core::kMaxPolyEdgeDirections> ea, eb;
+  int na = 0, nb = 0;
   for (int i = 0; i < a.num_edge_dirs; ++i) {
-    for (int j = 0; j < b.num_edge_dirs; ++j) {
-      Vec3 n = a.edge_dir[i].cross(b.edge_dir[j]);
+    if (!warm || std::abs(a.edge_dir[i].dot(n0)) <= edge_band) ea[na++] = i;
+  }
+  for (int j = 0; j < b.num_edge_dirs; ++j) {
+    if (!warm || std::abs(b.edge_dir[j].dot(n0)) <= edge_band) eb[nb++] = j;
+  }
+  for (int i = 0; i < na; ++i) {
+    for (int j = 0; j < nb; ++j) {
+      Vec3 n = a.edge_dir[ea[i]].cross(b.edge_dir[eb[j]]);
       const double len2 = n.squaredNorm();
       if (len2 < 1e-12) continue;  // parallel edges: covered by the face normals
+      if (warm) {
+        const double c = n.dot(n0);
+        if (c * c < cone * cone * len2) continue;  // outside the cone (tested before the sqrt)
+        if (c < 0.0) n = -n;
+      } else if (n.dot(ab) < 0.0) {
+        n = -n;  // orient from A to B by the centre-to-centre vector (Gottschalk et al. 1996)
+      }
       n /= std::sqrt(len2);
-      // Orient from A to B (Gottschalk et al. 1996 orient by the centre-to-centre vector).
-      if (warm_normal ? n.dot(n0) < 0.0 : n.dot(ab) < 0.0) n = -n;
-      if ((!warm_normal || n.dot(n0) >= cone) && s.consider(n)) return r;
+      if (s.consider(n)) return r;
     }
   }
   const Vec3 n = s.best_n;
@@ -203,9 +230,9 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
   const double tol = 1e-12 * (a.radius_m + b.radius_m);
   std::array<P2, kMaxSectionPoints + 1> pa, pb;
   // A's part beyond B's support plane and B's part beyond A's, projected on the common plane.
-  const int na = penetrating_section(a, n, hb, +1.0, u, w, tol, pa.data());
-  const int nb = penetrating_section(b, n, ha, -1.0, u, w, tol, pb.data());
-  contact_region(pa.data(), na, pb.data(), nb, n, u, w, r);
+  const int npa = penetrating_section(a, n, hb, +1.0, u, w, tol, pa.data());
+  const int npb = penetrating_section(b, n, ha, -1.0, u, w, tol, pb.data());
+  contact_region(pa.data(), npa, pb.data(), npb, n, u, w, r);
   return r;
 }
 

@@ -24,7 +24,7 @@ struct CommonPlaneResult {
 
 struct CommonPlaneOptions {
   // Warm start considers only candidate normals within this angle of the previous normal (cosine).
-  double warm_cone_cos = 0.5;
+  double warm_cone_cos = 0.9;  // about 26 degrees
 };
 
 // Body A against body B. With warm_normal (the previous step's common-plane normal, A to B) the

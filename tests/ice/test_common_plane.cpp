@@ -147,7 +147,7 @@ TEST(CommonPlane, WarmStartedPairThatSeparatesReportsNoContact) {
 
 TEST(CommonPlane, WarmStartAgreesWithColdStartAfterASmallMotion) {
   testing::Rng rng(99);
-  int agreed = 0;
+  int agreed = 0, switched = 0;
   for (int k = 0; k < 200; ++k) {
     Pair p = make_pair(rng, rng.uniform(0.005, 0.05));
     const CommonPlaneResult prev = common_plane(p.wa, p.wb);
@@ -160,12 +160,25 @@ TEST(CommonPlane, WarmStartAgreesWithColdStartAfterASmallMotion) {
     const CommonPlaneResult warm = common_plane(p.wa, p.wb, &prev.normal);
     ASSERT_EQ(cold.in_contact, warm.in_contact) << "pair " << k;
     if (!cold.in_contact) continue;
+    const double cone = CommonPlaneOptions{}.warm_cone_cos;
+    if (cold.normal.dot(prev.normal) < cone) {
+      // The global minimum jumped to another branch (a tie between two faces was crossed, e.g. a
+      // corner equally deep in two directions). Warm start stays on the continuous branch, as
+      // FCP does; its depth is then no smaller than the global one.
+      EXPECT_GE(warm.depth_m, cold.depth_m - 1e-12) << "pair " << k;
+      EXPECT_GE(warm.normal.dot(prev.normal), cone) << "pair " << k;
+      ++switched;
+      continue;
+    }
+    // Otherwise the warm candidates contain the global optimum: identical results.
     EXPECT_NEAR(warm.depth_m, cold.depth_m, 1e-12) << "pair " << k;
     EXPECT_GT(warm.normal.dot(cold.normal), 1.0 - 1e-12) << "pair " << k;
     EXPECT_NEAR(warm.area_m2, cold.area_m2, 1e-9) << "pair " << k;
     EXPECT_LT((warm.point - cold.point).norm(), 1e-9) << "pair " << k;
     ++agreed;
   }
+  std::printf("[ measured ] warm == cold on %d pairs, branch switches %d\n", agreed, switched);
+  EXPECT_LE(switched, 10);  // ties are rare: a 1 mm step crosses one in a few percent of pairs
   EXPECT_GT(agreed, 150);
 }
 
