@@ -48,22 +48,27 @@ int convex_hull_2d(P2* pts, int n, P2* out) {
   return k - 1;
 }
 
+// Support values s[i] = n . v_i of every vertex of p (one pass, reused by the section).
+void support_values(const PosedPolyhedron& p, const Vec3& n, double* s) {
+  for (int i = 0; i < p.num_vertices; ++i) s[i] = n.x() * p.x[i] + n.y() * p.y[i] + n.z() * p.z[i];
+}
+
 // Projection on the plane basis (u, w) of the part of body p on the side sign*(n.x - h) >= 0 of
-// the plane n.x = h: its vertices there plus the crossings of its edges with the plane.
-int penetrating_section(const PosedPolyhedron& p, const Vec3& n, double h, double sign,
-                        const Vec3& u, const Vec3& w, double tol, P2* hull) {
-  std::array<double, core::kMaxPolyVertices> s;
+// the plane n.x = h: its vertices there plus the crossings of its edges with the plane. sv holds
+// the support values n . v_i and is overwritten with the signed distances.
+int penetrating_section(const PosedPolyhedron& p, double* sv, double h, double sign, const Vec3& u,
+                        const Vec3& w, double tol, P2* hull) {
   std::array<P2, kMaxSectionPoints> pts;
   int m = 0;
   for (int i = 0; i < p.num_vertices; ++i) {
-    s[i] = sign * (n.x() * p.x[i] + n.y() * p.y[i] + n.z() * p.z[i] - h);
-    if (s[i] >= -tol) {
+    sv[i] = sign * (sv[i] - h);
+    if (sv[i] >= -tol) {
       const Vec3 v = p.vertex(i);
       pts[m++] = P2{u.dot(v), w.dot(v)};
     }
   }
   for (const auto& e : p.shape->edges()) {
-    const double s0 = s[e[0]], s1 = s[e[1]];
+    const double s0 = sv[e[0]], s1 = sv[e[1]];
     if ((s0 > tol && s1 < -tol) || (s0 < -tol && s1 > tol)) {
       const double t = s0 / (s0 - s1);
       const Vec3 v = p.vertex(e[0]) + t * (p.vertex(e[1]) - p.vertex(e[0]));
@@ -219,7 +224,12 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
     }
   }
   const Vec3 n = s.best_n;
-  const double ha = a.max_dot(n), hb = b.min_dot(n);
+  std::array<double, core::kMaxPolyVertices> sa, sb;
+  support_values(a, n, sa.data());
+  support_values(b, n, sb.data());
+  double ha = -1e300, hb = 1e300;
+  for (int i = 0; i < a.num_vertices; ++i) ha = sa[i] > ha ? sa[i] : ha;
+  for (int i = 0; i < b.num_vertices; ++i) hb = sb[i] < hb ? sb[i] : hb;
   r.normal = n;
   r.depth_m = ha - hb;
   r.plane_offset_m = 0.5 * (ha + hb);  // the plane bisects the overlap (Hopkins' common plane)
@@ -230,8 +240,8 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
   const double tol = 1e-12 * (a.radius_m + b.radius_m);
   std::array<P2, kMaxSectionPoints + 1> pa, pb;
   // A's part beyond B's support plane and B's part beyond A's, projected on the common plane.
-  const int npa = penetrating_section(a, n, hb, +1.0, u, w, tol, pa.data());
-  const int npb = penetrating_section(b, n, ha, -1.0, u, w, tol, pb.data());
+  const int npa = penetrating_section(a, sa.data(), hb, +1.0, u, w, tol, pa.data());
+  const int npb = penetrating_section(b, sb.data(), ha, -1.0, u, w, tol, pb.data());
   contact_region(pa.data(), npa, pb.data(), npb, n, u, w, r);
   return r;
 }
@@ -258,8 +268,10 @@ CommonPlaneResult common_plane_triangle(const Vec3& t0, const Vec3& t1, const Ve
                         P2{u.dot(t2), w.dot(t2)}};
   // (u, w, n) is right-handed and the triangle is CCW about n, so tri is CCW in (u, w).
   std::array<P2, kMaxSectionPoints + 1> pb;
+  std::array<double, core::kMaxPolyVertices> sb;
+  support_values(b, n, sb.data());
   const double tol = 1e-12 * b.radius_m;
-  const int nb = penetrating_section(b, n, ha, -1.0, u, w, tol, pb.data());
+  const int nb = penetrating_section(b, sb.data(), ha, -1.0, u, w, tol, pb.data());
   contact_region(tri.data(), 3, pb.data(), nb, n, u, w, r);
   r.in_contact = r.area_m2 > 0.0;
   return r;
