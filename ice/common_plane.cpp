@@ -53,26 +53,20 @@ void support_values(const PosedPolyhedron& p, const Vec3& n, double* s) {
   for (int i = 0; i < p.num_vertices; ++i) s[i] = n.x() * p.x[i] + n.y() * p.y[i] + n.z() * p.z[i];
 }
 
-// Projection on the plane basis (u, w) of the part of body p on the side sign*(n.x - h) >= 0 of
-// the plane n.x = h: its vertices there plus the crossings of its edges with the plane. sv holds
-// the support values n . v_i and is overwritten with the signed distances.
-int penetrating_section(const PosedPolyhedron& p, double* sv, double h, double sign, const Vec3& u,
-                        const Vec3& w, double tol, P2* hull) {
-  std::array<P2, kMaxSectionPoints> pts;
+// Cross-section of body p by the plane n.x = h, projected on (u, w): the crossings of its edges
+// with the plane (Hopkins: clip the bodies' edges against the common plane). sv holds n . v_i.
+int plane_section(const PosedPolyhedron& p, const double* sv, double h, const Vec3& u,
+                  const Vec3& w, P2* hull) {
+  std::array<P2, core::kMaxPolyEdges> pts;
   int m = 0;
-  for (int i = 0; i < p.num_vertices; ++i) {
-    sv[i] = sign * (sv[i] - h);
-    if (sv[i] >= -tol) {
-      const Vec3 v = p.vertex(i);
-      pts[m++] = P2{u.dot(v), w.dot(v)};
-    }
-  }
   for (const auto& e : p.shape->edges()) {
-    const double s0 = sv[e[0]], s1 = sv[e[1]];
-    if ((s0 > tol && s1 < -tol) || (s0 < -tol && s1 > tol)) {
+    const double s0 = sv[e[0]] - h, s1 = sv[e[1]] - h;
+    if ((s0 > 0.0) != (s1 > 0.0)) {
       const double t = s0 / (s0 - s1);
-      const Vec3 v = p.vertex(e[0]) + t * (p.vertex(e[1]) - p.vertex(e[0]));
-      pts[m++] = P2{u.dot(v), w.dot(v)};
+      const double x = p.x[e[0]] + t * (p.x[e[1]] - p.x[e[0]]);
+      const double y = p.y[e[0]] + t * (p.y[e[1]] - p.y[e[0]]);
+      const double z = p.z[e[0]] + t * (p.z[e[1]] - p.z[e[0]]);
+      pts[m++] = P2{u.x() * x + u.y() * y + u.z() * z, w.x() * x + w.y() * y + w.z() * z};
     }
   }
   return convex_hull_2d(pts.data(), m, hull);
@@ -129,7 +123,7 @@ void plane_basis(const Vec3& n, Vec3& u, Vec3& w) {
 
 // Contact area and point from the two penetrating sections on the plane normal n.
 void contact_region(const P2* pa, int na, const P2* pb, int nb, const Vec3& n, const Vec3& u,
-                    const Vec3& w, CommonPlaneResult& r) {
+                    const Vec3& w, const Vec3& fallback, CommonPlaneResult& r) {
   std::array<P2, 2 * kMaxSectionPoints> inter;
   const int ni = (na >= 3 && nb >= 3) ? clip_convex(pa, na, pb, nb, inter.data()) : 0;
   P2 c{0.0, 0.0};
@@ -139,6 +133,7 @@ void contact_region(const P2* pa, int na, const P2* pb, int nb, const Vec3& n, c
     area = 0.0;
     c = P2{0.0, 0.0};
     const int m = na + nb;
+    if (m == 0) c = P2{u.dot(fallback), w.dot(fallback)};  // round-off only: no crossing found
     for (int i = 0; i < na; ++i) c = P2{c.u + pa[i].u / m, c.w + pa[i].w / m};
     for (int i = 0; i < nb; ++i) c = P2{c.u + pb[i].u / m, c.w + pb[i].w / m};
   }
@@ -237,12 +232,13 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
   r.in_contact = true;
   Vec3 u, w;
   plane_basis(n, u, w);
-  const double tol = 1e-12 * (a.radius_m + b.radius_m);
-  std::array<P2, kMaxSectionPoints + 1> pa, pb;
-  // A's part beyond B's support plane and B's part beyond A's, projected on the common plane.
-  const int npa = penetrating_section(a, sa.data(), hb, +1.0, u, w, tol, pa.data());
-  const int npb = penetrating_section(b, sb.data(), ha, -1.0, u, w, tol, pb.data());
-  contact_region(pa.data(), npa, pb.data(), npb, n, u, w, r);
+  std::array<P2, core::kMaxPolyEdges + 1> pa, pb;
+  // Both bodies' cross-sections by the common plane; A_c is the area of their intersection. The
+  // plane lies d/2 inside each body, so each section is that body's contact face (face contact)
+  // or the cut through its penetrating corner or edge.
+  const int npa = plane_section(a, sa.data(), r.plane_offset_m, u, w, pa.data());
+  const int npb = plane_section(b, sb.data(), r.plane_offset_m, u, w, pb.data());
+  contact_region(pa.data(), npa, pb.data(), npb, n, u, w, 0.5 * (a.centre + b.centre), r);
   return r;
 }
 
@@ -267,12 +263,12 @@ CommonPlaneResult common_plane_triangle(const Vec3& t0, const Vec3& t1, const Ve
   std::array<P2, 3> tri{P2{u.dot(t0), w.dot(t0)}, P2{u.dot(t1), w.dot(t1)},
                         P2{u.dot(t2), w.dot(t2)}};
   // (u, w, n) is right-handed and the triangle is CCW about n, so tri is CCW in (u, w).
-  std::array<P2, kMaxSectionPoints + 1> pb;
+  std::array<P2, core::kMaxPolyEdges + 1> pb;
   std::array<double, core::kMaxPolyVertices> sb;
   support_values(b, n, sb.data());
-  const double tol = 1e-12 * b.radius_m;
-  const int nb = penetrating_section(b, sb.data(), ha, -1.0, u, w, tol, pb.data());
-  contact_region(tri.data(), 3, pb.data(), nb, n, u, w, r);
+  // B's cross-section by the common plane, clipped to the triangle.
+  const int nb = plane_section(b, sb.data(), r.plane_offset_m, u, w, pb.data());
+  contact_region(tri.data(), 3, pb.data(), nb, n, u, w, b.centre, r);
   r.in_contact = r.area_m2 > 0.0;
   return r;
 }

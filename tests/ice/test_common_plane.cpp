@@ -204,9 +204,9 @@ TEST(CommonPlane, FaceToFaceBoxesGiveExactDepthAreaAndPoint) {
 }
 
 TEST(CommonPlane, CornerIntoFaceAreaGrowsAsDepthSquared) {
-  // A cube standing on a vertex (its diagonal along z) pressed into a flat slab: the cross-section
-  // of the corner at depth h below the apex is an equilateral triangle of area (3 sqrt 3 / 2) h^2,
-  // and the contact region is the corner's part beyond the slab projected on the plane.
+  // A cube standing on a vertex (its diagonal along z) pressed a depth h into a flat slab. The
+  // common plane lies h/2 above the apex; the cube's section there is an equilateral triangle of
+  // side sqrt(6) h/2 and area (3 sqrt 3 / 2) (h/2)^2, inside the slab's section.
   std::vector<Vec3> pts;
   for (int i = 0; i < 8; ++i) pts.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
   const ConvexPolyhedron cube = ConvexPolyhedron::from_points(pts);
@@ -226,8 +226,8 @@ TEST(CommonPlane, CornerIntoFaceAreaGrowsAsDepthSquared) {
   ASSERT_TRUE(r.in_contact);
   EXPECT_NEAR(r.depth_m, h, 1e-14);
   EXPECT_NEAR(r.normal.z(), 1.0, 1e-12);
-  // Cube corner: the section at distance h from the apex along the diagonal has side sqrt(6) h.
-  EXPECT_NEAR(r.area_m2, (3.0 * std::sqrt(3.0) / 2.0) * h * h, 1e-14);
+  EXPECT_NEAR(r.area_m2, (3.0 * std::sqrt(3.0) / 2.0) * 0.25 * h * h, 1e-14);
+  EXPECT_NEAR(r.point.z(), -0.5 * h, 1e-14);
   EXPECT_NEAR(r.point.x(), 0.0, 1e-12);
   EXPECT_NEAR(r.point.y(), 0.0, 1e-12);
 }
