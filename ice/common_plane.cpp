@@ -121,7 +121,7 @@ void plane_basis(const Vec3& n, Vec3& u, Vec3& w) {
   w = n.cross(u);
 }
 
-// Contact area and point from the two penetrating sections on the plane normal n.
+// Contact area and point from the two sections (polygons in the plane basis u, w).
 void contact_region(const P2* pa, int na, const P2* pb, int nb, const Vec3& n, const Vec3& u,
                     const Vec3& w, const Vec3& fallback, CommonPlaneResult& r) {
   std::array<P2, 2 * kMaxSectionPoints> inter;

@@ -6,7 +6,9 @@
 //   g(n) = min_{b in B} n.b - max_{a in A} n.a,
 // so that for separated bodies g > 0, and for overlapping bodies -g is the overlap depth d (the
 // minimum translation distance, the same quantity GJK/EPA returns). The plane lies midway between
-// the two support planes. Everything runs in fixed-capacity stack buffers: no allocation.
+// the two support planes. The contact area is the intersection of the two bodies' sections by the
+// common plane (Hopkins: the bodies' edges clipped against the plane), the contact point its
+// centroid. Everything runs in fixed-capacity stack buffers: no allocation.
 #include "core/convex_polyhedron.hpp"
 #include "core/types.hpp"
 
@@ -34,9 +36,11 @@ CommonPlaneResult common_plane(const core::PosedPolyhedron& a, const core::Posed
                                const CommonPlaneOptions& options = {});
 
 // Hull triangle (A, vertices counter-clockwise seen from the water side, so that its outward
-// normal points into the water) against a convex body B. The common plane is the triangle's plane
-// (per-triangle common plane); the contact area is the part of B's penetrating cross-section that
-// lies over the triangle, so a floe spanning several panels splits its area between them.
+// normal points into the water) against a convex body B. The common-plane normal is the
+// triangle's outward normal (per-triangle common plane), the plane lies midway between the
+// triangle's plane and B's deepest point, and the contact area is B's section by that plane
+// clipped to the triangle, so a floe spanning several panels splits its area between them. A body
+// wholly behind the triangle's plane is not in contact (it belongs to panels on another side).
 CommonPlaneResult common_plane_triangle(const core::Vec3& t0, const core::Vec3& t1,
                                         const core::Vec3& t2, int panel,
                                         const core::PosedPolyhedron& b);
