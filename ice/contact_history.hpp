@@ -6,7 +6,7 @@
 // half full; otherwise nothing allocates.
 //
 // Orientation: the stored vectors (normal, tangential force) are for A = the smaller id. A caller
-// whose A is the larger id flips them (see oriented()).
+// whose A is the larger id multiplies them by orientation_sign() (both are odd under A <-> B).
 #include <cstdint>
 #include <vector>
 
@@ -29,6 +29,11 @@ inline PairKey make_pair_key(std::uint32_t id_a, std::uint32_t id_b,
   return id_a < id_b ? PairKey{id_a, id_b, panel} : PairKey{id_b, id_a, panel};
 }
 
+// +1 if id_a is the key's low id (the stored orientation), -1 otherwise.
+inline double orientation_sign(const PairKey& key, std::uint32_t id_a) {
+  return id_a == key.low ? 1.0 : -1.0;
+}
+
 struct ContactRecord {
   PairKey key;
   ContactHistoryState law;                 // committed law history (for A = key.low)
@@ -42,7 +47,8 @@ class ContactHistory {
   explicit ContactHistory(std::size_t expected_pairs = 1024);
 
   void begin_step() { ++step_; }
-  // The record for the pair, created empty if new; marks it alive in this step.
+  // The record for the pair, created empty if new; marks it alive in this step. The reference is
+  // valid until the next find_or_insert() or drop_stale() (either may move records).
   ContactRecord& find_or_insert(const PairKey& key, bool* inserted = nullptr);
   const ContactRecord* find(const PairKey& key) const;
   // Removes every record not touched since the last begin_step(); returns how many.

@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "core/errors.hpp"
+#include "ice/contact_history.hpp"
+#include "ice/contact_kinematics.hpp"
 #include "ice/contact_law.hpp"
 #include "ice/stable_step.hpp"
 
@@ -338,6 +341,50 @@ TEST(StableStep, RefusesAStepAboveTheLimitWithTheLimitInTheMessage) {
   EXPECT_THROW(StableStepParams{1.5}.validate(), core::InputError);
   const ContactLaw hyst = HystereticLinearLaw{{1e6, 0.5, 1.0, 0.3}};
   EXPECT_NEAR(max_normal_stiffness_n_m(hyst, 1.0, 1e-3), 4e6, 1e-6);
+}
+
+}  // namespace
+}  // namespace icesim::ice
+
+
+namespace icesim::ice {
+namespace {
+
+TEST(ContactKinematics, RelativeVelocityAtThePointAndBalancedWrenches) {
+  core::Pose pa, pb;
+  pa.position = core::Vec3(0, 0, 0);
+  pb.position = core::Vec3(2, 0, 0);
+  core::Twist ta, tb;
+  ta.linear = core::Vec3(1, 0, 0);
+  ta.angular = core::Vec3(0, 0, 0.5);  // A spins: the point (1, 0, 0) moves +y at 0.5 m/s
+  tb.linear = core::Vec3(-1, 0, 0);
+  CommonPlaneResult cp;
+  cp.in_contact = true;
+  cp.depth_m = 0.01;
+  cp.area_m2 = 0.2;
+  cp.normal = core::Vec3::UnitX();
+  cp.point = core::Vec3(1, 0, 0);
+  const BodyState a{&pa, &ta, 1000.0, 2.0};
+  const BodyState b{&pb, &tb, 3000.0, 6.0};
+  const ContactKinematics k = contact_kinematics(cp, a, b, 1e-3);
+  EXPECT_LT((k.relative_velocity_m_s - core::Vec3(-2, -0.5, 0)).norm(), 1e-15);
+  EXPECT_DOUBLE_EQ(k.effective_mass_kg, 750.0);
+  EXPECT_DOUBLE_EQ(k.effective_radius_m, 1.5);
+  const BodyState hull{&pb, &tb, std::numeric_limits<double>::infinity(),
+                       std::numeric_limits<double>::infinity()};
+  EXPECT_DOUBLE_EQ(contact_kinematics(cp, a, hull, 1e-3).effective_mass_kg, 1000.0);
+  EXPECT_DOUBLE_EQ(contact_kinematics(cp, a, hull, 1e-3).effective_radius_m, 2.0);
+  const ContactForce f = ViscoelasticPlasticLaw{}.evaluate(k, {});
+  core::Wrench wa, wb;
+  contact_wrenches(f, cp.point, pa, pb, wa, wb);
+  // Newton's third law: forces cancel, and so do the moments about any common point.
+  EXPECT_LT((wa.force + wb.force).norm(), 1e-9);
+  const core::Vec3 total_moment_origin = wa.moment + wb.moment + pb.position.cross(wb.force);
+  EXPECT_LT(total_moment_origin.norm(), 1e-6);
+  EXPECT_LT(wa.force.x(), 0.0);  // A is pushed back along -n
+  const PairKey key = make_pair_key(9, 4);
+  EXPECT_EQ(orientation_sign(key, 4), 1.0);
+  EXPECT_EQ(orientation_sign(key, 9), -1.0);
 }
 
 }  // namespace
