@@ -346,7 +346,6 @@ TEST(StableStep, RefusesAStepAboveTheLimitWithTheLimitInTheMessage) {
 }  // namespace
 }  // namespace icesim::ice
 
-
 namespace icesim::ice {
 namespace {
 
