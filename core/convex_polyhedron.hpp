@@ -73,22 +73,39 @@ struct PosedPolyhedron {
   double radius_m = 0.0;
 
   Vec3 vertex(int i) const { return Vec3(x[i], y[i], z[i]); }
-  // max over vertices of n . v (the support value) and min of the same.
+  // max over vertices of n . v (the support value) and min of the same. Two interleaved
+  // accumulators break the compare dependency chain (the loops are the narrowphase's hot spot).
   double max_dot(const Vec3& n) const {
-    double m = -1e300;
-    for (int i = 0; i < num_vertices; ++i) {
-      const double s = n.x() * x[i] + n.y() * y[i] + n.z() * z[i];
-      m = s > m ? s : m;
+    const double nx = n.x(), ny = n.y(), nz = n.z();
+    double m0 = -1e300, m1 = -1e300;
+    int i = 0;
+    for (; i + 1 < num_vertices; i += 2) {
+      const double s0 = nx * x[i] + ny * y[i] + nz * z[i];
+      const double s1 = nx * x[i + 1] + ny * y[i + 1] + nz * z[i + 1];
+      m0 = s0 > m0 ? s0 : m0;
+      m1 = s1 > m1 ? s1 : m1;
     }
-    return m;
+    if (i < num_vertices) {
+      const double s0 = nx * x[i] + ny * y[i] + nz * z[i];
+      m0 = s0 > m0 ? s0 : m0;
+    }
+    return m0 > m1 ? m0 : m1;
   }
   double min_dot(const Vec3& n) const {
-    double m = 1e300;
-    for (int i = 0; i < num_vertices; ++i) {
-      const double s = n.x() * x[i] + n.y() * y[i] + n.z() * z[i];
-      m = s < m ? s : m;
+    const double nx = n.x(), ny = n.y(), nz = n.z();
+    double m0 = 1e300, m1 = 1e300;
+    int i = 0;
+    for (; i + 1 < num_vertices; i += 2) {
+      const double s0 = nx * x[i] + ny * y[i] + nz * z[i];
+      const double s1 = nx * x[i + 1] + ny * y[i + 1] + nz * z[i + 1];
+      m0 = s0 < m0 ? s0 : m0;
+      m1 = s1 < m1 ? s1 : m1;
     }
-    return m;
+    if (i < num_vertices) {
+      const double s0 = nx * x[i] + ny * y[i] + nz * z[i];
+      m0 = s0 < m0 ? s0 : m0;
+    }
+    return m0 < m1 ? m0 : m1;
   }
 };
 
