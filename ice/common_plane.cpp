@@ -1,0 +1,276 @@
+#include "ice/common_plane.hpp"
+
+#include <array>
+#include <cmath>
+
+namespace icesim::ice {
+
+using core::PosedPolyhedron;
+using core::Vec3;
+
+namespace {
+
+constexpr int kMaxSectionPoints = core::kMaxPolyVertices + core::kMaxPolyEdges;
+
+struct P2 {
+  double u, w;
+};
+
+double cross2(const P2& o, const P2& a, const P2& b) {
+  return (a.u - o.u) * (b.w - o.w) - (a.w - o.w) * (b.u - o.u);
+}
+
+// Convex hull (Andrew's monotone chain) of pts[0..n) in place; returns the hull size, CCW.
+int convex_hull_2d(P2* pts, int n, P2* out) {
+  // Insertion sort: the point counts are small (a few to a few tens).
+  for (int i = 1; i < n; ++i) {
+    const P2 p = pts[i];
+    int j = i - 1;
+    while (j >= 0 && (pts[j].u > p.u || (pts[j].u == p.u && pts[j].w > p.w))) {
+      pts[j + 1] = pts[j];
+      --j;
+    }
+    pts[j + 1] = p;
+  }
+  if (n < 3) {
+    for (int i = 0; i < n; ++i) out[i] = pts[i];
+    return n;
+  }
+  int k = 0;
+  for (int i = 0; i < n; ++i) {
+    while (k >= 2 && cross2(out[k - 2], out[k - 1], pts[i]) <= 0.0) --k;
+    out[k++] = pts[i];
+  }
+  for (int i = n - 2, t = k + 1; i >= 0; --i) {
+    while (k >= t && cross2(out[k - 2], out[k - 1], pts[i]) <= 0.0) --k;
+    out[k++] = pts[i];
+  }
+  return k - 1;
+}
+
+// Support values s[i] = n . v_i of every vertex of p (one pass, reused by the section).
+void support_values(const PosedPolyhedron& p, const Vec3& n, double* s) {
+  for (int i = 0; i < p.num_vertices; ++i) s[i] = n.x() * p.x[i] + n.y() * p.y[i] + n.z() * p.z[i];
+}
+
+// Cross-section of body p by the plane n.x = h, projected on (u, w): the crossings of its edges
+// with the plane (Hopkins: clip the bodies' edges against the common plane). sv holds n . v_i.
+int plane_section(const PosedPolyhedron& p, const double* sv, double h, const Vec3& u,
+                  const Vec3& w, P2* hull) {
+  std::array<P2, core::kMaxPolyEdges> pts;
+  int m = 0;
+  for (const auto& e : p.shape->edges()) {
+    const double s0 = sv[e[0]] - h, s1 = sv[e[1]] - h;
+    if ((s0 > 0.0) != (s1 > 0.0)) {
+      const double t = s0 / (s0 - s1);
+      const double x = p.x[e[0]] + t * (p.x[e[1]] - p.x[e[0]]);
+      const double y = p.y[e[0]] + t * (p.y[e[1]] - p.y[e[0]]);
+      const double z = p.z[e[0]] + t * (p.z[e[1]] - p.z[e[0]]);
+      pts[m++] = P2{u.x() * x + u.y() * y + u.z() * z, w.x() * x + w.y() * y + w.z() * z};
+    }
+  }
+  return convex_hull_2d(pts.data(), m, hull);
+}
+
+// Sutherland-Hodgman clip of convex polygon a (CCW) by convex polygon b (CCW); returns size.
+int clip_convex(const P2* a, int na, const P2* b, int nb, P2* out) {
+  std::array<P2, 2 * kMaxSectionPoints> buf1, buf2;
+  P2* cur = buf1.data();
+  P2* nxt = buf2.data();
+  int nc = na;
+  for (int i = 0; i < na; ++i) cur[i] = a[i];
+  for (int e = 0; e < nb && nc > 0; ++e) {
+    const P2& p0 = b[e];
+    const P2& p1 = b[(e + 1) % nb];
+    int nn = 0;
+    for (int i = 0; i < nc; ++i) {
+      const P2& c = cur[i];
+      const P2& d = cur[(i + 1) % nc];
+      const double sc = cross2(p0, p1, c), sd = cross2(p0, p1, d);
+      if (sc >= 0.0) nxt[nn++] = c;
+      if ((sc >= 0.0) != (sd >= 0.0)) {
+        const double t = sc / (sc - sd);
+        nxt[nn++] = P2{c.u + t * (d.u - c.u), c.w + t * (d.w - c.w)};
+      }
+    }
+    std::swap(cur, nxt);
+    nc = nn;
+  }
+  for (int i = 0; i < nc; ++i) out[i] = cur[i];
+  return nc;
+}
+
+// Area and centroid of a polygon (shoelace formula).
+double polygon_area_centroid(const P2* p, int n, P2& centroid) {
+  double a2 = 0.0, cu = 0.0, cw = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const P2& p0 = p[i];
+    const P2& p1 = p[(i + 1) % n];
+    const double c = p0.u * p1.w - p1.u * p0.w;
+    a2 += c;
+    cu += (p0.u + p1.u) * c;
+    cw += (p0.w + p1.w) * c;
+  }
+  if (std::abs(a2) > 0.0) centroid = P2{cu / (3.0 * a2), cw / (3.0 * a2)};
+  return 0.5 * a2;
+}
+
+void plane_basis(const Vec3& n, Vec3& u, Vec3& w) {
+  const Vec3 t = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  u = n.cross(t).normalized();
+  w = n.cross(u);
+}
+
+// Contact area and point from the two sections (polygons in the plane basis u, w).
+void contact_region(const P2* pa, int na, const P2* pb, int nb, const Vec3& n, const Vec3& u,
+                    const Vec3& w, const Vec3& fallback, CommonPlaneResult& r) {
+  std::array<P2, 2 * kMaxSectionPoints> inter;
+  const int ni = (na >= 3 && nb >= 3) ? clip_convex(pa, na, pb, nb, inter.data()) : 0;
+  P2 c{0.0, 0.0};
+  double area = ni >= 3 ? polygon_area_centroid(inter.data(), ni, c) : 0.0;
+  if (!(area > 0.0)) {
+    // Degenerate region (edge-edge or vertex contact): the mean of both sections' points.
+    area = 0.0;
+    c = P2{0.0, 0.0};
+    const int m = na + nb;
+    if (m == 0) c = P2{u.dot(fallback), w.dot(fallback)};  // round-off only: no crossing found
+    for (int i = 0; i < na; ++i) c = P2{c.u + pa[i].u / m, c.w + pa[i].w / m};
+    for (int i = 0; i < nb; ++i) c = P2{c.u + pb[i].u / m, c.w + pb[i].w / m};
+  }
+  r.area_m2 = area;
+  r.point = r.plane_offset_m * n + c.u * u + c.w * w;
+}
+
+struct Search {
+  const PosedPolyhedron& a;
+  const PosedPolyhedron& b;
+  double best_gap = -1e300;
+  Vec3 best_n = Vec3::UnitX();
+  // Each returns true if its candidate separates the bodies (the search can stop).
+  bool consider(const Vec3& n) { return take(n, b.min_dot(n) - a.max_dot(n)); }
+  // A face normal of A: max over A is the face's own offset, one support loop is enough.
+  bool consider_face_a(int f) {
+    const Vec3& n = a.face_normal[f];
+    return take(n, b.min_dot(n) - a.face_offset[f]);
+  }
+  // A reversed face normal of B: min over B of -n_B . x is -offset.
+  bool consider_face_b(int f) {
+    const Vec3 n = -b.face_normal[f];
+    return take(n, -b.face_offset[f] - a.max_dot(n));
+  }
+  bool take(const Vec3& n, double g) {
+    if (g > best_gap) {
+      best_gap = g;
+      best_n = n;
+    }
+    return g > 0.0;
+  }
+};
+
+}  // namespace
+
+CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& b,
+                               const Vec3* warm_normal, const CommonPlaneOptions& options) {
+  // By the separating-axis theorem for convex polyhedra, the maximum of g over all directions is
+  // attained, when the bodies overlap, at a face normal of the Minkowski difference A - B: a face
+  // normal of A, a reversed face normal of B, or a cross product of an edge direction of A with
+  // one of B (Gottschalk et al. 1996, OBBTree, SIGGRAPH, sec. 4; the candidate planes FCP moves
+  // between). The best candidate is the exact common plane; a separating one ends the search.
+  // Warm start (Nezami et al. 2004: iterate from the previous common plane) keeps only candidates
+  // within a cone around the previous normal: the contact stays on its continuous branch, and a
+  // persisting contact costs a handful of candidates instead of all of them.
+  CommonPlaneResult r;
+  Search s{a, b};
+  const Vec3 ab = b.centre - a.centre;
+  const bool warm = warm_normal != nullptr;
+  const Vec3 n0 = warm ? warm_normal->normalized() : Vec3::Zero();
+  const double cone = options.warm_cone_cos;
+  // An edge direction e can enter a candidate e x e' within the cone only if |e . n0| <= sin.
+  const double edge_band = std::sqrt(std::max(0.0, 1.0 - cone * cone));
+  if (warm && s.consider(n0)) return r;
+  for (int f = 0; f < a.num_faces; ++f) {
+    if ((!warm || a.face_normal[f].dot(n0) >= cone) && s.consider_face_a(f)) return r;
+  }
+  for (int f = 0; f < b.num_faces; ++f) {
+    if ((!warm || -b.face_normal[f].dot(n0) >= cone) && s.consider_face_b(f)) return r;
+  }
+  std::array<int, core::kMaxPolyEdgeDirections> ea, eb;
+  int na = 0, nb = 0;
+  for (int i = 0; i < a.num_edge_dirs; ++i) {
+    if (!warm || std::abs(a.edge_dir[i].dot(n0)) <= edge_band) ea[na++] = i;
+  }
+  for (int j = 0; j < b.num_edge_dirs; ++j) {
+    if (!warm || std::abs(b.edge_dir[j].dot(n0)) <= edge_band) eb[nb++] = j;
+  }
+  for (int i = 0; i < na; ++i) {
+    for (int j = 0; j < nb; ++j) {
+      Vec3 n = a.edge_dir[ea[i]].cross(b.edge_dir[eb[j]]);
+      const double len2 = n.squaredNorm();
+      if (len2 < 1e-12) continue;  // parallel edges: covered by the face normals
+      if (warm) {
+        const double c = n.dot(n0);
+        if (c * c < cone * cone * len2) continue;  // outside the cone (tested before the sqrt)
+        if (c < 0.0) n = -n;
+      } else if (n.dot(ab) < 0.0) {
+        n = -n;  // orient from A to B by the centre-to-centre vector (Gottschalk et al. 1996)
+      }
+      n /= std::sqrt(len2);
+      if (s.consider(n)) return r;
+    }
+  }
+  const Vec3 n = s.best_n;
+  std::array<double, core::kMaxPolyVertices> sa, sb;
+  support_values(a, n, sa.data());
+  support_values(b, n, sb.data());
+  double ha = -1e300, hb = 1e300;
+  for (int i = 0; i < a.num_vertices; ++i) ha = sa[i] > ha ? sa[i] : ha;
+  for (int i = 0; i < b.num_vertices; ++i) hb = sb[i] < hb ? sb[i] : hb;
+  r.normal = n;
+  r.depth_m = ha - hb;
+  r.plane_offset_m = 0.5 * (ha + hb);  // the plane bisects the overlap (Hopkins' common plane)
+  if (!(r.depth_m > 0.0)) return r;
+  r.in_contact = true;
+  Vec3 u, w;
+  plane_basis(n, u, w);
+  std::array<P2, core::kMaxPolyEdges + 1> pa, pb;
+  // Both bodies' cross-sections by the common plane; A_c is the area of their intersection. The
+  // plane lies d/2 inside each body, so each section is that body's contact face (face contact)
+  // or the cut through its penetrating corner or edge.
+  const int npa = plane_section(a, sa.data(), r.plane_offset_m, u, w, pa.data());
+  const int npb = plane_section(b, sb.data(), r.plane_offset_m, u, w, pb.data());
+  contact_region(pa.data(), npa, pb.data(), npb, n, u, w, 0.5 * (a.centre + b.centre), r);
+  return r;
+}
+
+CommonPlaneResult common_plane_triangle(const Vec3& t0, const Vec3& t1, const Vec3& t2, int panel,
+                                        const PosedPolyhedron& b) {
+  CommonPlaneResult r;
+  r.panel = panel;
+  Vec3 n = (t1 - t0).cross(t2 - t0);
+  const double len = n.norm();
+  if (!(len > 0.0)) return r;  // degenerate panel
+  n /= len;
+  const double ha = n.dot(t0);
+  const double hb = b.min_dot(n);
+  r.normal = n;
+  r.depth_m = ha - hb;
+  r.plane_offset_m = 0.5 * (ha + hb);
+  // No contact unless B is on the water side and straddles the panel's plane: a body wholly
+  // behind the plane belongs to panels on another side of the hull.
+  if (!(r.depth_m > 0.0) || !(b.max_dot(n) > ha)) return r;
+  Vec3 u, w;
+  plane_basis(n, u, w);
+  std::array<P2, 3> tri{P2{u.dot(t0), w.dot(t0)}, P2{u.dot(t1), w.dot(t1)},
+                        P2{u.dot(t2), w.dot(t2)}};
+  // (u, w, n) is right-handed and the triangle is CCW about n, so tri is CCW in (u, w).
+  std::array<P2, core::kMaxPolyEdges + 1> pb;
+  std::array<double, core::kMaxPolyVertices> sb;
+  support_values(b, n, sb.data());
+  // B's cross-section by the common plane, clipped to the triangle.
+  const int nb = plane_section(b, sb.data(), r.plane_offset_m, u, w, pb.data());
+  contact_region(tri.data(), 3, pb.data(), nb, n, u, w, b.centre, r);
+  r.in_contact = r.area_m2 > 0.0;
+  return r;
+}
+
+}  // namespace icesim::ice
