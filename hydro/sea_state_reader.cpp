@@ -16,8 +16,8 @@ void read_waves(const core::ParamReader& w, SeaStateSpec& spec, std::uint64_t ru
   const std::string kind = w.choice("spectrum", {"jonswap", "pierson_moskowitz", "pm"}, "jonswap");
   s.kind = kind == "jonswap" ? SpectrumKind::jonswap : SpectrumKind::pierson_moskowitz;
   s.hs_m = w.positive("hs");
-  const int given = static_cast<int>(w.has("tp")) + static_cast<int>(w.has("tz")) +
-                    static_cast<int>(w.has("t1"));
+  const int given =
+      static_cast<int>(w.has("tp")) + static_cast<int>(w.has("tz")) + static_cast<int>(w.has("t1"));
   if (given != 1) w.fail("", "exactly one of tp, tz or t1 (s)");
   if (w.has("tp")) {
     s.period_kind = PeriodKind::peak;
@@ -33,8 +33,8 @@ void read_waves(const core::ParamReader& w, SeaStateSpec& spec, std::uint64_t ru
   s.normalise_hs = w.boolean("normalise_hs", false);
   RealisationParams& r = spec.realisation;
   r.components = static_cast<std::size_t>(w.integer("components", 1, 100000, 200));
-  r.seed = static_cast<std::uint64_t>(
-      w.integer("seed", 0, 4294967295L, static_cast<long>(run_seed)));
+  r.seed =
+      static_cast<std::uint64_t>(w.integer("seed", 0, 4294967295L, static_cast<long>(run_seed)));
   r.omega_min_rad_s = w.non_negative("omega_min", 0.0);
   r.omega_max_rad_s = w.non_negative("omega_max", 0.0);
   if (r.omega_max_rad_s > 0 && r.omega_max_rad_s <= r.omega_min_rad_s)
@@ -64,14 +64,14 @@ SeaStateSpec read_sea_state_spec(const core::ParamReader* env, std::uint64_t run
   SeaStateSpec spec;
   if (!env) return spec;
   if (const auto water = env->optional_child("water")) {
-    spec.environment.depth_m =
-        water->positive("depth", std::numeric_limits<double>::infinity());
+    spec.environment.depth_m = water->positive("depth", std::numeric_limits<double>::infinity());
     spec.environment.density_kg_m3 = water->in_range("density", 900.0, 1100.0, 1025.0);
     spec.environment.gravity_m_s2 = water->in_range("gravity", 9.0, 10.5, 9.80665);
   }
   if (const auto current = env->optional_child("current"))
     spec.environment.current_m_s = current->vec3("velocity", core::Vec3::Zero());
-  if (const auto waves = env->optional_child("waves")) read_waves(*waves, spec, run_seed, duration_s);
+  if (const auto waves = env->optional_child("waves"))
+    read_waves(*waves, spec, run_seed, duration_s);
   return spec;
 }
 

@@ -1,5 +1,7 @@
 #include "ice/floe_field_io.hpp"
 
+#include <unistd.h>
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -14,7 +16,9 @@
 namespace icesim::ice {
 
 void write_floe_field_csv(const std::filesystem::path& path, const FloeField& field) {
-  std::FILE* f = std::fopen(path.string().c_str(), "w");
+  // Written under a temporary name and renamed when complete: never a half-written field.
+  const std::string tmp = path.string() + ".tmp-" + std::to_string(::getpid());
+  std::FILE* f = std::fopen(tmp.c_str(), "w");
   if (f == nullptr) throw core::RunError(path.string() + ": cannot open for writing");
   bool ok = std::fputs("floe_id,thickness,x,y\n", f) >= 0;
   for (std::size_t i = 0; i < field.size() && ok; ++i) {
@@ -25,7 +29,12 @@ void write_floe_field_csv(const std::filesystem::path& path, const FloeField& fi
     }
   }
   ok = (std::fclose(f) == 0) && ok;
-  if (!ok) throw core::RunError(path.string() + ": write failed");
+  std::error_code ec;
+  if (ok) std::filesystem::rename(tmp, path, ec);
+  if (!ok || ec) {
+    std::remove(tmp.c_str());
+    throw core::RunError(path.string() + ": write failed");
+  }
 }
 
 namespace {

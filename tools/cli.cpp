@@ -22,6 +22,7 @@ const std::map<std::string, Command>& commands() {
   static const std::map<std::string, Command> c = {
       {"run", {command_run, "run a scenario and write DIR/results.h5"}},
       {"check", {command_check, "validate a scenario and print it fully resolved; runs nothing"}},
+      {"ice-field", {command_ice_field, "generate a broken-ice floe field (CSV or HDF5)"}},
       {"waves", {command_waves, "synthesise a JONSWAP/PM wave elevation series (HDF5 or CSV)"}},
   };
   return c;
@@ -39,7 +40,10 @@ void print_help() {
       "  icesim run FILE [--out DIR] [--set key.path=value]... [--quiet]\n"
       "  icesim check FILE [--set key.path=value]...\n"
       "  icesim waves --spectrum jonswap|pm --hs H (--tp T | --tz T | --t1 T) [--gamma G]\n"
-      "               [--duration S] [--dt S] [--seed N] [--depth H] [--components N] [--out FILE]\n\n"
+      "               [--duration S] [--dt S] [--seed N] [--depth H] [--components N] [--out "
+      "FILE]\n"
+      "  icesim ice-field --width W --length L --concentration C --size S [--size-spread F]\n"
+      "                   --thickness T [--thickness-spread F] [--seed N] --out FILE\n\n"
       "options:\n"
       "  --help     this text        --version  the version and git revision\n\n"
       "Exit status: 0 success, 2 invalid input, 1 a run that failed.\n"

@@ -2,13 +2,14 @@
 //              [--dt S] [--seed N] [--depth H] [--components N] [--out FILE]
 // Writes the wave elevation at the origin (HDF5 /time and /waves/elevation, or CSV time,elevation)
 // and prints the Hs and Tp estimated from what it wrote.
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
-#include <unistd.h>
 
 #include "core/errors.hpp"
 #include "core/recorder.hpp"
@@ -30,7 +31,8 @@ void write_csv(const std::string& path, double dt, const std::vector<double>& et
     if (!out) throw core::RunError("cannot write " + tmp);
     out << "time,elevation\n";
     out.precision(10);
-    for (std::size_t i = 0; i < eta.size(); ++i) out << static_cast<double>(i) * dt << ',' << eta[i] << '\n';
+    for (std::size_t i = 0; i < eta.size(); ++i)
+      out << static_cast<double>(i) * dt << ',' << eta[i] << '\n';
     if (!out) throw core::RunError("writing " + tmp + " failed");
   }
   std::filesystem::rename(tmp, path);
@@ -43,7 +45,8 @@ int command_waves(const std::vector<std::string>& args) {
               {"--spectrum", "--hs", "--tp", "--tz", "--t1", "--gamma", "--duration", "--dt",
                "--seed", "--depth", "--components", "--out"},
               {});
-  if (!opt.positional().empty()) throw UsageError{"unexpected argument '" + opt.positional()[0] + "'"};
+  if (!opt.positional().empty())
+    throw UsageError{"unexpected argument '" + opt.positional()[0] + "'"};
   hydro::WaveSpectrumParams sp;
   const std::string kind = opt.value("--spectrum", "jonswap");
   if (kind == "jonswap") {
@@ -70,7 +73,8 @@ int command_waves(const std::vector<std::string>& args) {
   const double duration = opt.number("--duration", 1200.0);
   const double dt = opt.number("--dt", 0.1);
   if (!(duration > 0)) throw UsageError{"--duration: expected a positive number of seconds"};
-  if (!(dt > 0) || dt > duration) throw UsageError{"--dt: expected a positive step below --duration"};
+  if (!(dt > 0) || dt > duration)
+    throw UsageError{"--dt: expected a positive step below --duration"};
   const long seed = opt.integer("--seed", 1);
   if (seed < 0) throw UsageError{"--seed: expected a whole number >= 0"};
   hydro::SeaEnvironment env;
@@ -89,7 +93,8 @@ int command_waves(const std::vector<std::string>& args) {
   }
 
   const hydro::WaveSpectrum spectrum(sp);
-  const hydro::WaveComponents comps = hydro::make_realisation(spectrum, rp, env.depth_m, env.gravity_m_s2);
+  const hydro::WaveComponents comps =
+      hydro::make_realisation(spectrum, rp, env.depth_m, env.gravity_m_s2);
   const auto n = static_cast<std::size_t>(std::floor(duration / dt + 1e-9)) + 1;
   // FFT synthesis when its grid is the requested one; the direct sum of cosines otherwise.
   std::vector<double> eta;
@@ -100,7 +105,10 @@ int command_waves(const std::vector<std::string>& args) {
     eta = hydro::direct_elevation(comps, 0.0, 0.0, 0.0, dt, n);
   }
   const double hs = hydro::hs_from_series(eta);
-  const std::size_t segment = std::min<std::size_t>(eta.size(), std::max<std::size_t>(64, static_cast<std::size_t>(std::pow(2.0, std::floor(std::log2(static_cast<double>(eta.size()) / 8.0))))));
+  const std::size_t segment = std::min<std::size_t>(
+      eta.size(), std::max<std::size_t>(
+                      64, static_cast<std::size_t>(std::pow(
+                              2.0, std::floor(std::log2(static_cast<double>(eta.size()) / 8.0))))));
   const double tp = hydro::welch_psd(eta, dt, segment).tp_s();
 
   if (out.size() > 4 && out.substr(out.size() - 4) == ".csv") {
@@ -115,8 +123,8 @@ int command_waves(const std::vector<std::string>& args) {
     meta.seed = rp.seed;
     std::ostringstream spec;
     spec << "spectrum: " << kind << "\nhs: " << sp.hs_m << "\nperiod: " << sp.period_s
-         << "\ngamma: " << sp.gamma << "\ncomponents: " << rp.components << "\nduration: " << duration
-         << "\ndt: " << dt << "\n";
+         << "\ngamma: " << sp.gamma << "\ncomponents: " << rp.components
+         << "\nduration: " << duration << "\ndt: " << dt << "\n";
     meta.resolved_scenario = spec.str();
     core::Recorder rec(out, empty, meta);
     for (std::size_t i = 0; i < n; ++i) rec.sample(static_cast<double>(i) * dt, empty, {});
@@ -125,7 +133,8 @@ int command_waves(const std::vector<std::string>& args) {
   }
   std::printf("wrote %zu samples (dt %.6g s) to %s\n", eta.size(), dt, out.c_str());
   std::printf("target:    Hs %.4f m, Tp %.4f s\n", sp.hs_m, spectrum.peak_period_s());
-  std::printf("estimated: Hs %.4f m (4 sqrt(m0)), Tp %.4f s (Welch, %zu-sample segments)\n", hs, tp, segment);
+  std::printf("estimated: Hs %.4f m (4 sqrt(m0)), Tp %.4f s (Welch, %zu-sample segments)\n", hs, tp,
+              segment);
   return 0;
 }
 
