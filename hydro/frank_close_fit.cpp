@@ -89,8 +89,9 @@ void FrankParams::validate() const {
     throw core::InputError("frank.hull_panels: expected an integer >= 4, got " +
                            std::to_string(hull_panels));
   if (lid_panels < -1)
-    throw core::InputError("frank.lid_panels: expected -1 (automatic), 0 or a positive integer, got " +
-                           std::to_string(lid_panels));
+    throw core::InputError(
+        "frank.lid_panels: expected -1 (automatic), 0 or a positive integer, got " +
+        std::to_string(lid_panels));
   if (gauss_points < 2 || gauss_points > 16)
     throw core::InputError("frank.gauss_points: expected an integer in [2, 16], got " +
                            std::to_string(gauss_points));
@@ -104,17 +105,20 @@ FrankCloseFit::FrankCloseFit(const std::vector<double>& y_m, const std::vector<d
     throw core::InputError("section contour: expected at least two (y, z) points of equal count");
   std::vector<double> y(y_m), z(z_m);
   double scale = 0.0;
-  for (std::size_t i = 0; i < y.size(); ++i) scale = std::max({scale, std::abs(y[i]), std::abs(z[i])});
+  for (std::size_t i = 0; i < y.size(); ++i)
+    scale = std::max({scale, std::abs(y[i]), std::abs(z[i])});
   const double tol = 1e-9 * std::max(scale, 1.0);
   for (std::size_t i = 0; i < y.size(); ++i) {
     if (y[i] < -tol || z[i] > tol)
-      throw core::InputError("section contour: point " + std::to_string(i) +
-                             " expected y >= 0 and z <= 0 (starboard half below the waterline), got (" +
-                             std::to_string(y[i]) + ", " + std::to_string(z[i]) + ")");
+      throw core::InputError(
+          "section contour: point " + std::to_string(i) +
+          " expected y >= 0 and z <= 0 (starboard half below the waterline), got (" +
+          std::to_string(y[i]) + ", " + std::to_string(z[i]) + ")");
   }
   if (std::abs(z.back()) > tol)
-    throw core::InputError("section contour: the last point must lie on the waterline z = 0, got z = " +
-                           std::to_string(z.back()));
+    throw core::InputError(
+        "section contour: the last point must lie on the waterline z = 0, got z = " +
+        std::to_string(z.back()));
   z.back() = 0.0;
   if (y.front() > tol) {  // flat bottom: start on the centreline
     y.insert(y.begin(), 0.0);
@@ -202,10 +206,14 @@ FrankCloseFit::FrankCloseFit(const std::vector<double>& y_m, const std::vector<d
 
 const Eigen::VectorXcd& FrankCloseFit::potential(int mode) const {
   switch (mode) {
-    case 2: return phi2_;
-    case 3: return phi3_;
-    case 4: return phi4_;
-    default: throw std::invalid_argument("FrankCloseFit::potential: mode must be 2, 3 or 4");
+    case 2:
+      return phi2_;
+    case 3:
+      return phi3_;
+    case 4:
+      return phi4_;
+    default:
+      throw std::invalid_argument("FrankCloseFit::potential: mode must be 2, 3 or 4");
   }
 }
 

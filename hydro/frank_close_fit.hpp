@@ -10,9 +10,10 @@
 // waterplane inside the section with the condition phi = 0 there. The extended system has a unique
 // solution at every frequency and the exterior potential is unchanged. See docs/strip_theory.md.
 //
-// Conventions: section frame y to starboard... (y > 0 half given), z up, waterline z = 0. Time factor
-// exp(+i w t). Modes: 2 sway (y), 3 heave (z), 4 roll about the waterline centre point (y, z) = (0, 0),
-// positive from +y towards +z. Coefficients per unit length: force_i = -(a_ij dv_j/dt + b_ij v_j).
+// Conventions: the y > 0 half is given (the section is symmetric), z up, waterline z = 0. Time
+// factor exp(+i w t). Modes: 2 sway (y), 3 heave (z), 4 roll about the waterline centre point (y,
+// z) = (0, 0), positive from +y towards +z. Coefficients per unit length: force_i = -(a_ij dv_j/dt
+// + b_ij v_j).
 #include <Eigen/Dense>
 #include <complex>
 #include <vector>
@@ -20,10 +21,10 @@
 namespace icesim::hydro {
 
 struct FrankParams {
-  int hull_panels = 32;          // panels on the submerged half contour (distributed over its segments)
-  int lid_panels = -1;           // panels on the half lid; -1: as long as the mean hull panel; 0: no lid
-  int gauss_points = 6;          // Gauss-Legendre points for the regular part of G on each panel
-  void validate() const;         // throws core::InputError naming frank.<key>
+  int hull_panels = 32;   // panels on the submerged half contour (distributed over its segments)
+  int lid_panels = -1;    // panels on the half lid; -1: as long as the mean hull panel; 0: no lid
+  int gauss_points = 6;   // Gauss-Legendre points for the regular part of G on each panel
+  void validate() const;  // throws core::InputError naming frank.<key>
 };
 
 // 2-D coefficients per unit length (kg/m, kg/(m s), kg m/m, ...) about the waterline centre point.
@@ -64,14 +65,14 @@ class FrankCloseFit {
   double estimate_rcond(const Eigen::MatrixXcd& m, const Eigen::PartialPivLU<Eigen::MatrixXcd>& lu);
 
   FrankParams params_;
-  int n_ = 0;  // hull panels
-  int l_ = 0;  // lid panels
-  Eigen::VectorXd ya_, za_, yb_, zb_;            // panel end points (hull then lid)
+  int n_ = 0;                          // hull panels
+  int l_ = 0;                          // lid panels
+  Eigen::VectorXd ya_, za_, yb_, zb_;  // panel end points (hull then lid)
   Eigen::VectorXd mid_y_, mid_z_, nrm_y_, nrm_z_, len_;
-  Eigen::VectorXd gauss_x_, gauss_w_;            // on [0, 1]
+  Eigen::VectorXd gauss_x_, gauss_w_;  // on [0, 1]
   // Workspaces, sized once.
-  Eigen::MatrixXcd system_;                      // (n + l) x (n + l): condition rows
-  Eigen::MatrixXcd potential_matrix_;            // n x (n + l): potential at hull midpoints
+  Eigen::MatrixXcd system_;            // (n + l) x (n + l): condition rows
+  Eigen::MatrixXcd potential_matrix_;  // n x (n + l): potential at hull midpoints
   Eigen::MatrixXcd rhs_, sigma_;
   Eigen::PartialPivLU<Eigen::MatrixXcd> lu_;
   Eigen::VectorXcd phi2_, phi3_, phi4_;

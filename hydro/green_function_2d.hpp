@@ -6,15 +6,16 @@
 //   F(Y,Z) = PV int_0^inf exp(k Z) cos(k Y) / (k - nu) dk
 //
 // (Wehausen & Laitone 1960, "Surface waves", eq. 13.31 in 2-D; Frank 1967, NSRDC report 2375,
-// eq. 8; Journee & Massie 2001, "Offshore Hydromechanics", section 6.4.) The principal-value integral
-// has the closed form (Abramowitz & Stegun 5.1.1 continued to complex argument)
+// eq. 8; Journee & Massie 2001, "Offshore Hydromechanics", section 6.4.) The principal-value
+// integral has the closed form (Abramowitz & Stegun 5.1.1 continued to complex argument)
 //
 //   F = Re{ exp(w) (E1(w) + i pi) },   w = nu (Z + i |Y|),
 //
 // which this file evaluates with the series A&S 5.1.11 for |w| <= 20 and the continued fraction
 // A&S 5.1.22 beyond. For boundary integration G is split as
 //
-//   G = ln r + ln r' - 2 S(Y,Z) + 2 pi i exp(nu Z) cos(nu Y),   S = F + ln r'   (regular at r' = 0),
+//   G = ln r + ln r' - 2 S(Y,Z) + 2 pi i exp(nu Z) cos(nu Y),   S = F + ln r'   (regular at r' =
+//   0),
 //
 // so that the two logarithms are integrated analytically over a panel and S by Gauss quadrature.
 #include <complex>

@@ -29,10 +29,13 @@ struct Multipole {
 }  // namespace
 
 LewisCoefficients lewis_coefficients(double b, double t, double sigma) {
-  if (!(b > 0.0)) throw core::InputError("lewis.half_breadth_m: expected a positive number, got " + num(b));
-  if (!(t > 0.0)) throw core::InputError("lewis.draught_m: expected a positive number, got " + num(t));
+  if (!(b > 0.0))
+    throw core::InputError("lewis.half_breadth_m: expected a positive number, got " + num(b));
+  if (!(t > 0.0))
+    throw core::InputError("lewis.draught_m: expected a positive number, got " + num(t));
   if (!(sigma > 0.0 && sigma < 1.5))
-    throw core::InputError("lewis.area_coefficient: expected a number in (0, 1.5), got " + num(sigma));
+    throw core::InputError("lewis.area_coefficient: expected a number in (0, 1.5), got " +
+                           num(sigma));
   const double h0 = b / t;
   // Journee & Massie 2001, section 6.3.2 (Lewis conformal mapping):
   //   C1 = (3 + 4 sigma/pi) + (1 - 4 sigma/pi) ((H0 - 1)/(H0 + 1))^2
@@ -41,19 +44,21 @@ LewisCoefficients lewis_coefficients(double b, double t, double sigma) {
   const double c1 = (3.0 + 4.0 * sigma / kPi) + (1.0 - 4.0 * sigma / kPi) * r * r;
   const double disc = 9.0 - 2.0 * c1;
   if (disc < 0.0)
-    throw core::InputError("lewis.area_coefficient: sigma = " + num(sigma) + " with b/T = " + num(h0) +
-                           " has no Lewis form (9 - 2 C1 < 0)");
+    throw core::InputError("lewis.area_coefficient: sigma = " + num(sigma) +
+                           " with b/T = " + num(h0) + " has no Lewis form (9 - 2 C1 < 0)");
   LewisCoefficients c;
   c.a3 = (-c1 + 3.0 + std::sqrt(disc)) / c1;
   c.a1 = (1.0 + c.a3) * r;
   c.scale_m = b / (1.0 + c.a1 + c.a3);
-  // One-to-one: the roots zeta^2 of zeta^4 - a1 zeta^2 - 3 a3 = 0 (zeros of dw/dzeta) inside |zeta| < 1.
+  // One-to-one: the roots zeta^2 of zeta^4 - a1 zeta^2 - 3 a3 = 0 (zeros of dw/dzeta) inside |zeta|
+  // < 1.
   const C d = std::sqrt(C(c.a1 * c.a1 + 12.0 * c.a3, 0.0));
   for (const C z2 : {0.5 * (c.a1 + d), 0.5 * (c.a1 - d)}) {
     if (std::abs(z2) >= 1.0)
-      throw core::InputError("lewis.area_coefficient: sigma = " + num(sigma) + " with b/T = " + num(h0) +
-                             " gives a Lewis contour with a loop (a1 = " + num(c.a1) + ", a3 = " +
-                             num(c.a3) + "); outside the Lewis validity range, use Frank close-fit");
+      throw core::InputError(
+          "lewis.area_coefficient: sigma = " + num(sigma) + " with b/T = " + num(h0) +
+          " gives a Lewis contour with a loop (a1 = " + num(c.a1) + ", a3 = " + num(c.a3) +
+          "); outside the Lewis validity range, use Frank close-fit");
   }
   // The half contour must stay on its side of the centreline.
   for (int i = 0; i <= 200; ++i) {
@@ -61,13 +66,14 @@ LewisCoefficients lewis_coefficients(double b, double t, double sigma) {
     const C zeta = std::polar(1.0, th);
     const C w = c.scale_m * (zeta + c.a1 / zeta + c.a3 / (zeta * zeta * zeta));
     if (w.real() < -1e-9 * b || w.imag() > 1e-9 * b)
-      throw core::InputError("lewis.area_coefficient: sigma = " + num(sigma) + " with b/T = " + num(h0) +
-                             " gives a contour crossing the centreline or the waterline");
+      throw core::InputError("lewis.area_coefficient: sigma = " + num(sigma) + " with b/T = " +
+                             num(h0) + " gives a contour crossing the centreline or the waterline");
   }
   return c;
 }
 
-void lewis_contour(const LewisCoefficients& c, int points, std::vector<double>& y, std::vector<double>& z) {
+void lewis_contour(const LewisCoefficients& c, int points, std::vector<double>& y,
+                   std::vector<double>& z) {
   y.resize(points);
   z.resize(points);
   for (int i = 0; i < points; ++i) {
@@ -83,7 +89,8 @@ void lewis_contour(const LewisCoefficients& c, int points, std::vector<double>& 
 
 void LewisParams::validate() const {
   if (multipoles < 1 || multipoles > 40)
-    throw core::InputError("lewis.multipoles: expected an integer in [1, 40], got " + std::to_string(multipoles));
+    throw core::InputError("lewis.multipoles: expected an integer in [1, 40], got " +
+                           std::to_string(multipoles));
   if (collocation < 2 * multipoles + 2)
     throw core::InputError("lewis.collocation: expected at least 2 * multipoles + 2 points, got " +
                            std::to_string(collocation));
@@ -95,15 +102,17 @@ LewisForm::LewisForm(double b, double t, double sigma, LewisParams p)
 }
 
 SectionCoefficients2d LewisForm::solve(double omega, double rho, double g) const {
-  if (!(omega > 0.0)) throw core::InputError("lewis: expected a positive frequency, got " + num(omega));
+  if (!(omega > 0.0))
+    throw core::InputError("lewis: expected a positive frequency, got " + num(omega));
   const double nu = omega * omega / g;
   const double ms = c_.scale_m, a1 = c_.a1, a3 = c_.a3;
   const int nm = p_.multipoles, np = p_.collocation;
   const double vm = nu * ms;
   // Multipoles that satisfy phi_eta = nu |dw/dzeta| phi on the real zeta axis (derived from
   // Tasai 1959; Journee & Massie 2001, eq. 6.x):
-  //   heave: zeta^-2m + i nu M [zeta^-(2m-1)/(2m-1) - a1 zeta^-(2m+1)/(2m+1) - 3 a3 zeta^-(2m+3)/(2m+3)]
-  //   sway:  zeta^-(2m+1) + i nu M [zeta^-2m/(2m) - a1 zeta^-(2m+2)/(2m+2) - 3 a3 zeta^-(2m+4)/(2m+4)]
+  //   heave: zeta^-2m + i nu M [zeta^-(2m-1)/(2m-1) - a1 zeta^-(2m+1)/(2m+1) - 3 a3
+  //   zeta^-(2m+3)/(2m+3)] sway:  zeta^-(2m+1) + i nu M [zeta^-2m/(2m) - a1 zeta^-(2m+2)/(2m+2) - 3
+  //   a3 zeta^-(2m+4)/(2m+4)]
   auto make = [&](int lead, int first) {
     Multipole mp;
     mp.coef = {C(1.0, 0.0), C(0.0, vm / first), C(0.0, -vm * a1 / (first + 2)),
@@ -114,7 +123,8 @@ SectionCoefficients2d LewisForm::solve(double omega, double rho, double g) const
   SectionCoefficients2d out;
   for (int parity : {1, -1}) {
     std::vector<Multipole> poles;
-    for (int m = 1; m <= nm; ++m) poles.push_back(parity == 1 ? make(2 * m, 2 * m - 1) : make(2 * m + 1, 2 * m));
+    for (int m = 1; m <= nm; ++m)
+      poles.push_back(parity == 1 ? make(2 * m, 2 * m - 1) : make(2 * m + 1, 2 * m));
     Eigen::MatrixXcd a(np, nm + 1);
     Eigen::VectorXcd rhs(np);
     Eigen::MatrixXcd phi(np, nm + 1);
@@ -134,7 +144,8 @@ SectionCoefficients2d LewisForm::solve(double omega, double rho, double g) const
       const double e = std::exp(nu * z), cy = std::cos(nu * y), sy = std::sin(nu * y);
       C val, gy, gz;
       if (parity == 1) {
-        // Wave source at the origin on the free surface: G = 2 ln r - 2 S + 2 pi i e^{nu z} cos(nu y).
+        // Wave source at the origin on the free surface: G = 2 ln r - 2 S + 2 pi i e^{nu z} cos(nu
+        // y).
         val = C(std::log(r2) - 2.0 * s.s, 2.0 * kPi * e * cy);
         gy = C(2.0 * y / r2 - 2.0 * s.s_y, -2.0 * kPi * nu * e * sy);
         gz = C(2.0 * z / r2 - 2.0 * s.s_z, 2.0 * kPi * nu * e * cy);

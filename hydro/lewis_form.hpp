@@ -9,11 +9,11 @@
 // unit circle onto the fluid below z = 0; the unit circle becomes the section contour.
 //
 // Validity: the mapping must be one-to-one outside the unit circle, i.e. dw/dzeta = 0 only for
-// |zeta| < 1, and the half contour must not cross the centreline. lewis_coefficients() checks both and
-// throws core::InputError outside that range; in terms of H0 = b/T it is about
-// (3 pi/32)(2 - 1/H0) < sigma < (pi/32)(10 + H0 + 1/H0) for H0 >= 1 (Journee 1992, "Strip theory
-// algorithms", TU Delft report 912, section 3). Sections with a bulb, a hollow bottom or
-// re-entrant corners are beyond Lewis forms: use FrankCloseFit.
+// |zeta| < 1, and the half contour must not cross the centreline. lewis_coefficients() checks both
+// and throws core::InputError outside that range; in terms of H0 = b/T it is about (3 pi/32)(2 -
+// 1/H0) < sigma < (pi/32)(10 + H0 + 1/H0) for H0 >= 1 (Journee 1992, "Strip theory algorithms", TU
+// Delft report 912, section 3). Sections with a bulb, a hollow bottom or re-entrant corners are
+// beyond Lewis forms: use FrankCloseFit.
 #include <vector>
 
 #include "hydro/frank_close_fit.hpp"
@@ -28,7 +28,8 @@ struct LewisCoefficients {
 
 // From the half-breadth b and draught T at the waterline and the area coefficient
 // sigma = A / (2 b T) (Journee & Massie 2001, eqs. 6.x: C1, a3, a1, M).
-LewisCoefficients lewis_coefficients(double half_breadth_m, double draught_m, double area_coefficient);
+LewisCoefficients lewis_coefficients(double half_breadth_m, double draught_m,
+                                     double area_coefficient);
 
 // Points of the starboard half contour from keel (theta = -pi/2) to waterline (theta = 0).
 void lewis_contour(const LewisCoefficients& c, int points, std::vector<double>& y_m,
