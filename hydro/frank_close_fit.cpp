@@ -155,7 +155,8 @@ FrankCloseFit::FrankCloseFit(const std::vector<double>& y_m, const std::vector<d
   for (int p : per) n_ += p;
   const double b = yy.back();
   if (params_.lid_panels < 0) {
-    l_ = b > 0.0 ? std::max(2, static_cast<int>(std::lround(b / (total / n_)))) : 0;
+    // Half the hull panel density is enough to remove the interior eigen-solutions.
+    l_ = b > 0.0 ? std::max(2, static_cast<int>(std::lround(0.5 * b / (total / n_)))) : 0;
   } else {
     l_ = b > 0.0 ? params_.lid_panels : 0;
   }
@@ -195,6 +196,7 @@ FrankCloseFit::FrankCloseFit(const std::vector<double>& y_m, const std::vector<d
     nrm_z_(i) = -dy / len_(i);
   }
   gauss_legendre01(params_.gauss_points, gauss_x_, gauss_w_);
+  gauss_legendre01(3, gauss_far_x_, gauss_far_w_);
   system_.resize(m, m);
   potential_matrix_.resize(n_, m);
   rhs_.resize(m, 2);
@@ -202,6 +204,7 @@ FrankCloseFit::FrankCloseFit(const std::vector<double>& y_m, const std::vector<d
   phi2_.resize(n_);
   phi3_.resize(n_);
   phi4_.resize(n_);
+  precompute_logs();
 }
 
 const Eigen::VectorXcd& FrankCloseFit::potential(int mode) const {
@@ -217,20 +220,19 @@ const Eigen::VectorXcd& FrankCloseFit::potential(int mode) const {
   }
 }
 
-void FrankCloseFit::assemble(double nu, bool infinite, int parity, int lid) {
-  using C = std::complex<double>;
-  const int m = n_ + lid;
-  system_.topLeftCorner(m, m).setZero();
-  potential_matrix_.leftCols(m).setZero();
-  const int ng = static_cast<int>(gauss_x_.size());
-  const int nfield = n_ + lid;
-  for (int j = 0; j < m; ++j) {
-    for (int copy = 0; copy < 2; ++copy) {
-      const double sgn = copy == 0 ? 1.0 : static_cast<double>(parity);
-      const double ym = copy == 0 ? 1.0 : -1.0;  // mirror to port
+void FrankCloseFit::precompute_logs() {
+  const int m = n_ + l_;
+  for (int copy = 0; copy < 2; ++copy) {
+    log_val_[copy].setZero(m, m);
+    log_dn_[copy].setZero(m, m);
+    img_val_[copy].setZero(m, m);
+    img_dn_[copy].setZero(m, m);
+    reg_val_[copy].setZero(m, m);
+    reg_dn_[copy].setZero(m, m);
+    const double ym = copy == 0 ? 1.0 : -1.0;  // mirror to port
+    for (int j = 0; j < m; ++j) {
       const double ay = ym * ya_(j), by = ym * yb_(j), az = za_(j), bz = zb_(j);
-      const double plen = std::hypot(by - ay, bz - az);
-      for (int i = 0; i < nfield; ++i) {
+      for (int i = 0; i < m; ++i) {
         const bool hull_row = i < n_;
         const double py = hull_row ? mid_y_(i) : 0.5 * (ya_(i) + yb_(i));
         const double pz = hull_row ? mid_z_(i) : 0.0;
@@ -240,37 +242,84 @@ void FrankCloseFit::assemble(double nu, bool infinite, int parity, int lid) {
         // ln r over the panel, ln r' over its image in z = 0 (a lid panel is its own image).
         const LogIntegral direct = log_segment(py, pz, ay, az, by, bz, self, ny, nz);
         const LogIntegral image = log_segment(py, pz, ay, -az, by, -bz, self && !hull_row, ny, nz);
-        C value, grad_y, grad_z;
-        if (infinite) {  // G = ln r - ln r'
-          value = direct.value - image.value;
-          grad_y = direct.gy - image.gy;
-          grad_z = direct.gz - image.gz;
-        } else {  // G = ln r + ln r' - 2 S + 2 pi i exp(nu Z) cos(nu Y)
-          value = direct.value + image.value;
-          grad_y = direct.gy + image.gy;
-          grad_z = direct.gz + image.gz;
-          for (int q = 0; q < ng; ++q) {
-            const double qy = ay + gauss_x_(q) * (by - ay);
-            const double qz = az + gauss_x_(q) * (bz - az);
-            const double wq = gauss_w_(q) * plen;
-            const double yy = py - qy, zz = pz + qz;
-            const RegularWavePart s = regular_wave_part(yy, zz, nu);
-            const double e = std::exp(nu * zz);
-            const double c = std::cos(nu * yy), sn = std::sin(nu * yy);
-            value += wq * C(-2.0 * s.s, 2.0 * kPi * e * c);
-            grad_y += wq * C(-2.0 * s.s_y, -2.0 * kPi * nu * e * sn);
-            grad_z += wq * C(-2.0 * s.s_z, 2.0 * kPi * nu * e * c);
-          }
-        }
+        log_val_[copy](i, j) = direct.value;
+        img_val_[copy](i, j) = image.value;
         if (hull_row) {
-          system_(i, j) += sgn * (grad_y * ny + grad_z * nz);
-          potential_matrix_(i, j) += sgn * value;
+          log_dn_[copy](i, j) = direct.gy * ny + direct.gz * nz;
+          img_dn_[copy](i, j) = image.gy * ny + image.gz * nz;
         } else {
-          system_(i, j) += sgn * grad_z;  // lid: dphi/dz = 0 inside the section
+          log_dn_[copy](i, j) = direct.gz;
+          img_dn_[copy](i, j) = image.gz;
         }
       }
     }
   }
+}
+
+// The regular and wave parts of G, -2 S + 2 pi i exp(nu Z) cos(nu Y), integrated over each panel by
+// Gauss-Legendre (more points when the field point is near the panel's image, where S has its
+// w ln w behaviour), for the panel and its port mirror. Shared by both parities.
+void FrankCloseFit::assemble_regular(double nu) {
+  using C = std::complex<double>;
+  const int m = n_ + l_;
+  for (int copy = 0; copy < 2; ++copy) {
+    const double ym = copy == 0 ? 1.0 : -1.0;
+    for (int j = 0; j < m; ++j) {
+      const double ay = ym * ya_(j), by = ym * yb_(j), az = za_(j), bz = zb_(j);
+      const double plen = std::hypot(by - ay, bz - az);
+      const double cy = 0.5 * (ay + by), cz = 0.5 * (az + bz);
+      for (int i = 0; i < m; ++i) {
+        const bool hull_row = i < n_;
+        const double py = hull_row ? mid_y_(i) : 0.5 * (ya_(i) + yb_(i));
+        const double pz = hull_row ? mid_z_(i) : 0.0;
+        const double ny = hull_row ? nrm_y_(i) : 0.0, nz = hull_row ? nrm_z_(i) : 1.0;
+        const bool near = std::hypot(py - cy, pz + cz) < 2.0 * plen;
+        const Eigen::VectorXd& gx = near ? gauss_x_ : gauss_far_x_;
+        const Eigen::VectorXd& gw = near ? gauss_w_ : gauss_far_w_;
+        C value = 0.0, grad_y = 0.0, grad_z = 0.0;
+        for (int q = 0; q < gx.size(); ++q) {
+          const double qy = ay + gx(q) * (by - ay);
+          const double qz = az + gx(q) * (bz - az);
+          const double wq = gw(q) * plen;
+          const double yy = py - qy, zz = pz + qz;
+          const RegularWavePart s = regular_wave_part(yy, zz, nu);
+          const double e = std::exp(nu * zz);
+          const double c = std::cos(nu * yy), sn = std::sin(nu * yy);
+          value += wq * C(-2.0 * s.s, 2.0 * kPi * e * c);
+          grad_y += wq * C(-2.0 * s.s_y, -2.0 * kPi * nu * e * sn);
+          grad_z += wq * C(-2.0 * s.s_z, 2.0 * kPi * nu * e * c);
+        }
+        reg_val_[copy](i, j) = value;
+        reg_dn_[copy](i, j) = hull_row ? grad_y * ny + grad_z * nz : grad_z;
+      }
+    }
+  }
+}
+
+// G = ln r + ln r' - 2 S + 2 pi i exp(nu Z) cos(nu Y) at finite frequency, ln r - ln r' at infinite
+// frequency; hull rows carry dphi/dn = v_n, lid rows dphi/dz = 0 inside the section (see header).
+void FrankCloseFit::assemble(bool infinite, int parity, int lid) {
+  const int m = n_ + lid;
+  const double sgn = static_cast<double>(parity);
+  const double si = infinite ? -1.0 : 1.0;  // sign of the image term
+  auto rows = [&](int r0, int nr) {
+    system_.block(r0, 0, nr, m) =
+        (log_dn_[0].block(r0, 0, nr, m) + si * img_dn_[0].block(r0, 0, nr, m) +
+         sgn * (log_dn_[1].block(r0, 0, nr, m) + si * img_dn_[1].block(r0, 0, nr, m)))
+            .cast<std::complex<double>>();
+    if (!infinite)
+      system_.block(r0, 0, nr, m) +=
+          reg_dn_[0].block(r0, 0, nr, m) + sgn * reg_dn_[1].block(r0, 0, nr, m);
+  };
+  rows(0, n_);
+  if (lid > 0) rows(n_, lid);
+  potential_matrix_.leftCols(m) =
+      (log_val_[0].topLeftCorner(n_, m) + si * img_val_[0].topLeftCorner(n_, m) +
+       sgn * (log_val_[1].topLeftCorner(n_, m) + si * img_val_[1].topLeftCorner(n_, m)))
+          .cast<std::complex<double>>();
+  if (!infinite)
+    potential_matrix_.leftCols(m) +=
+        reg_val_[0].topLeftCorner(n_, m) + sgn * reg_val_[1].topLeftCorner(n_, m);
 }
 
 double FrankCloseFit::estimate_rcond(const Eigen::MatrixXcd&,
@@ -285,8 +334,9 @@ SectionCoefficients2d FrankCloseFit::solve(double omega_rad_s, double rho_kg_m3,
   const double nu = omega_rad_s * omega_rad_s / g_m_s2;  // deep-water wave number
   const int m = n_ + l_;
   SectionCoefficients2d c;
+  assemble_regular(nu);
   for (int parity : {1, -1}) {
-    assemble(nu, false, parity, l_);
+    assemble(false, parity, l_);
     lu_.compute(system_.topLeftCorner(m, m));
     (parity == 1 ? rcond_sym_ : rcond_anti_) = estimate_rcond(system_, lu_);
     rhs_.setZero();
@@ -330,7 +380,7 @@ SectionCoefficients2d FrankCloseFit::solve(double omega_rad_s, double rho_kg_m3,
 SectionCoefficients2d FrankCloseFit::solve_infinite_frequency(double rho_kg_m3) {
   SectionCoefficients2d c;
   for (int parity : {1, -1}) {
-    assemble(0.0, true, parity, 0);
+    assemble(true, parity, 0);
     lu_.compute(system_.topLeftCorner(n_, n_));
     rhs_.setZero();
     for (int i = 0; i < n_; ++i) {

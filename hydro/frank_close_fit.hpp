@@ -22,7 +22,7 @@ namespace icesim::hydro {
 
 struct FrankParams {
   int hull_panels = 32;   // panels on the submerged half contour (distributed over its segments)
-  int lid_panels = -1;    // panels on the half lid; -1: as long as the mean hull panel; 0: no lid
+  int lid_panels = -1;    // panels on the half lid; -1: half the hull panel density; 0: no lid
   int gauss_points = 6;   // Gauss-Legendre points for the regular part of G on each panel
   void validate() const;  // throws core::InputError naming frank.<key>
 };
@@ -61,7 +61,9 @@ class FrankCloseFit {
   double last_rcond_antisymmetric() const { return rcond_anti_; }
 
  private:
-  void assemble(double nu, bool infinite, int parity, int lid);
+  void precompute_logs();
+  void assemble_regular(double nu);
+  void assemble(bool infinite, int parity, int lid);
   double estimate_rcond(const Eigen::MatrixXcd& m, const Eigen::PartialPivLU<Eigen::MatrixXcd>& lu);
 
   FrankParams params_;
@@ -69,7 +71,12 @@ class FrankCloseFit {
   int l_ = 0;                          // lid panels
   Eigen::VectorXd ya_, za_, yb_, zb_;  // panel end points (hull then lid)
   Eigen::VectorXd mid_y_, mid_z_, nrm_y_, nrm_z_, len_;
-  Eigen::VectorXd gauss_x_, gauss_w_;  // on [0, 1]
+  Eigen::VectorXd gauss_x_, gauss_w_;          // on [0, 1], near panels
+  Eigen::VectorXd gauss_far_x_, gauss_far_w_;  // on [0, 1], panels far from the field point
+  // Frequency-independent analytic log integrals, per copy (0: the panel, 1: its port mirror):
+  // value and normal derivative (hull rows: along the normal; lid rows: d/dz) of ln r and ln r'.
+  Eigen::MatrixXd log_val_[2], log_dn_[2], img_val_[2], img_dn_[2];
+  Eigen::MatrixXcd reg_val_[2], reg_dn_[2];  // regular + wave part at one frequency
   // Workspaces, sized once.
   Eigen::MatrixXcd system_;            // (n + l) x (n + l): condition rows
   Eigen::MatrixXcd potential_matrix_;  // n x (n + l): potential at hull midpoints

@@ -7,6 +7,7 @@
 // (counter-clockwise triangles seen from outside). Identical vertices (on the centreline) are
 // welded and degenerate triangles dropped.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <vector>
 

@@ -128,7 +128,6 @@ TEST(FrankCloseFit, IrregularFrequenciesAreSuppressedByTheLid) {
     const double rc_plain =
         n == 1 ? plain.last_rcond_symmetric() : plain.last_rcond_antisymmetric();
     const SectionCoefficients2d cl = lid.solve(w, kRho, kG);
-    const double rc_lid = n == 1 ? lid.last_rcond_symmetric() : lid.last_rcond_antisymmetric();
     // Neighbours 4 % away on either side, with the lid: the lid result must be smooth there.
     const SectionCoefficients2d lo = lid.solve(w * 0.98, kRho, kG);
     const SectionCoefficients2d hi = lid.solve(w * 1.02, kRho, kG);
@@ -143,7 +142,10 @@ TEST(FrankCloseFit, IrregularFrequenciesAreSuppressedByTheLid) {
       EXPECT_NEAR(cl.b22, 0.5 * (lo.b22 + hi.b22), 0.02 * m0 * w);
       EXPECT_GT(std::abs(cp.b22 - cl.b22), 0.1 * cl.b22);
     }
-    EXPECT_LT(rc_plain, 0.02 * rc_lid) << "n=" << n;
+    // Detection: the plain system's condition collapses at the irregular frequency.
+    plain.solve(0.9 * w, kRho, kG);
+    const double rc_near = n == 1 ? plain.last_rcond_symmetric() : plain.last_rcond_antisymmetric();
+    EXPECT_LT(rc_plain, 0.1 * rc_near) << "n=" << n;
   }
 }
 

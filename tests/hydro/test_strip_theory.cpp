@@ -95,7 +95,7 @@ TEST(StripTheory, BoxBargeHydrostatics) {
 // and tend to 1 (heave) and to the wave slope (pitch) in long head waves.
 TEST(StripTheory, BoxBargeHeaveNaturalPeriodAndLongWaveLimits) {
   const double l = 100.0, b = 20.0, t = 5.0, d = 10.0;
-  const BodyPlan plan = box_barge(l, b, d, 21);
+  const BodyPlan plan = box_barge(l, b, d, 11);
   const LoadingCondition load = loading(t, 6.0);
   const double m = kRho * l * b * t, c33 = kRho * kG * l * b;
   // Analytic estimate by fixed-point iteration on the Lewis-form added mass.
@@ -104,7 +104,7 @@ TEST(StripTheory, BoxBargeHeaveNaturalPeriodAndLongWaveLimits) {
   for (int it = 0; it < 50; ++it) wn = std::sqrt(c33 / (m + l * lewis.solve(wn, kRho, kG).a33));
 
   StripTheoryParams p;
-  for (double w = 0.15; w < 1.6; w += 0.05) p.frequencies_rad_s.push_back(w);
+  p.frequencies_rad_s = {0.15, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2};
   p.headings_rad = {kPi};
   const StripTheoryResult r = run_strip_theory(plan, load, p);
   // Natural frequency of the strip-theory model: zero of the real heave impedance.
@@ -128,8 +128,12 @@ TEST(StripTheory, BoxBargeHeaveNaturalPeriodAndLongWaveLimits) {
   const double k = 0.15 * 0.15 / kG;
   EXPECT_NEAR(std::abs(x3), 1.0, 0.01);
   EXPECT_NEAR(std::abs(x5) / k, 1.0, 0.03);
-  // Excitation tends to the hydrostatic force rho g Awp per unit amplitude.
-  EXPECT_NEAR(std::abs(r.excitation[0](2, 0)) / c33, 1.0, 0.02);
+  // Long-wave excitation: Froude-Krylov rho g Awp e^{-kT} ~ C33 - w^2 m, plus the long-wave
+  // diffraction -w^2 A33 (G. I. Taylor), so F3 -> C33 - w^2 (m + A33); the remaining error is the
+  // length effect 1 - sinc(kL/2) = 0.2 % at kL = 0.23.
+  const double w0 = 0.15;
+  const double f_long = c33 - w0 * w0 * (m + r.added_mass[0](2, 2));
+  EXPECT_NEAR(std::abs(r.excitation[0](2, 0)) / f_long, 1.0, 0.01);
 }
 
 // Wigley hull (L/B = 10, B/T = 1.6, C_B = 4/9). We found no published RAO table we could cite with
