@@ -79,6 +79,7 @@ TEST(StripTheory, BoxBargeHydrostatics) {
   StripTheoryParams p;
   p.frequencies_rad_s = {0.5};
   p.headings_rad = {kPi};
+  p.frank.hull_panels = 8;  // restoring and mass do not depend on the radiation solution
   const StripTheoryResult r = run_strip_theory(plan, load, p);
   const double gmt = 0.5 * t + b * b / (12.0 * t) - kg, gml = 0.5 * t + l * l / (12.0 * t) - kg;
   EXPECT_NEAR(r.restoring(2, 2), kRho * kG * l * b, 1e-9 * kRho * kG * l * b);
