@@ -6,9 +6,10 @@
 // green_function_2d.hpp; the normal-velocity condition is collocated at panel midpoints.
 //
 // Irregular frequencies (where the source representation is not unique, Frank 1967 section 5;
-// John 1950) are removed by the interior-lid method of Ohmatsu (1975): extra source panels on the
-// waterplane inside the section with the condition phi = 0 there. The extended system has a unique
-// solution at every frequency and the exterior potential is unchanged. See docs/strip_theory.md.
+// John 1950) are removed by an interior lid (after Ohmatsu 1975): extra source panels on the
+// waterplane inside the section with the condition dphi/dz = 0 just below them. The extended system
+// has a unique solution at every frequency and the exterior potential is unchanged; see
+// docs/strip_theory.md.
 //
 // Conventions: the y > 0 half is given (the section is symmetric), z up, waterline z = 0. Time
 // factor exp(+i w t). Modes: 2 sway (y), 3 heave (z), 4 roll about the waterline centre point (y,
