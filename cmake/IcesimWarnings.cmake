@@ -4,7 +4,10 @@ target_compile_options(icesim_options INTERFACE
   -Wall -Wextra -Wpedantic -Werror -Wno-unknown-pragmas)
 if(ICESIM_SANITIZE)
   target_compile_options(icesim_options INTERFACE
-    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+    # GCC 12's flow analysis reports false maybe-uninitialized warnings inside the standard
+    # library when sanitizer instrumentation is on; they stay warnings, not errors, there only.
+    -Wno-error=maybe-uninitialized)
   target_link_options(icesim_options INTERFACE -fsanitize=address,undefined)
 endif()
 

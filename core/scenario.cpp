@@ -3,7 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <regex>
+#include <cctype>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -17,26 +17,37 @@ struct PathPart {
   long index = -1;  // >= 0: a list index after the key
 };
 
+bool is_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
+}
+
+// "a.b[0][1].c" -> a, b, [0], [1], c
 std::vector<PathPart> parse_path(const std::string& path, const std::string& where) {
+  const std::string bad =
+      where + ": expected key.path=value (e.g. blocks[0].mass=2), got \"" + path + "\"";
   std::vector<PathPart> parts;
-  static const std::regex part_re(R"(^([A-Za-z_][A-Za-z0-9_]*)((\[[0-9]+\])*)$)");
   std::stringstream ss(path);
   std::string item;
   while (std::getline(ss, item, '.')) {
-    std::smatch m;
-    if (!std::regex_match(item, m, part_re))
-      throw InputError(where + ": expected key.path=value (e.g. blocks[0].mass=2), got \"" + path +
-                       "\"");
-    parts.push_back({m[1].str(), -1});
-    std::string idx = m[2].str();
-    std::size_t pos = 0;
-    while ((pos = idx.find('[')) != std::string::npos) {
-      const auto end = idx.find(']');
-      parts.push_back({"", std::stol(idx.substr(pos + 1, end - pos - 1))});
-      idx = idx.substr(end + 1);
+    const auto bracket = item.find('[');
+    const std::string key = item.substr(0, bracket);
+    if (!is_identifier(key)) throw InputError(bad);
+    parts.push_back({key, -1});
+    std::size_t pos = bracket;
+    while (pos != std::string::npos && pos < item.size()) {
+      const auto end = item.find(']', pos);
+      if (item[pos] != '[' || end == std::string::npos || end == pos + 1) throw InputError(bad);
+      const std::string digits = item.substr(pos + 1, end - pos - 1);
+      if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9)
+        throw InputError(bad);
+      parts.push_back({"", std::stol(digits)});
+      pos = end + 1;
     }
   }
-  if (parts.empty()) throw InputError(where + ": empty key path");
+  if (parts.empty() || path.back() == '.') throw InputError(bad);
   return parts;
 }
 
