@@ -1,0 +1,44 @@
+#pragma once
+// Flat-seabed contact for cable nodes: a linear spring-damper normal reaction acting on the
+// node's contact patch (diameter x tributary length), and Coulomb friction regularised by a
+// velocity scale so that the force is smooth (MoorDyn's seabed model, Hall 2017 user guide).
+#include <cmath>
+#include <string>
+
+namespace icesim::gear {
+
+struct SeabedParams {
+  bool enabled = true;
+  double z_m = std::nan("");            // seabed level; NaN: at -water_depth (none if infinite)
+  double stiffness_pa_m = 3.0e6;        // normal pressure per metre of penetration
+  double damping_pa_s_m = 3.0e4;        // normal pressure per m/s of penetration rate
+  double friction_coefficient = 0.0;    // Coulomb mu
+  double friction_velocity_m_s = 0.01;  // regularisation: full friction above this slip speed
+
+  void validate(const std::string& key) const;
+};
+
+struct SeabedForce {
+  double fx = 0.0, fy = 0.0, fz = 0.0;
+};
+
+// Force on one node at height z with velocity v; area_m2 is diameter x tributary length.
+inline SeabedForce seabed_force(const SeabedParams& p, double bed_z, double area_m2, double z,
+                                double vx, double vy, double vz) {
+  SeabedForce f;
+  const double pen = bed_z - z;
+  if (pen <= 0.0) return f;
+  // Normal: spring-damper on the penetration, never pulling the node down (no adhesion).
+  f.fz = std::fmax(0.0, area_m2 * (p.stiffness_pa_m * pen - p.damping_pa_s_m * vz));
+  if (p.friction_coefficient > 0.0) {
+    // Regularised Coulomb: F = -mu N v / sqrt(|v|^2 + v_reg^2), which tends to -mu N v/|v|.
+    const double s =
+        std::sqrt(vx * vx + vy * vy + p.friction_velocity_m_s * p.friction_velocity_m_s);
+    const double k = -p.friction_coefficient * f.fz / s;
+    f.fx = k * vx;
+    f.fy = k * vy;
+  }
+  return f;
+}
+
+}  // namespace icesim::gear

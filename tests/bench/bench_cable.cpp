@@ -1,0 +1,24 @@
+// Cable throughput: a 100 m pot line of N segments hanging in regular waves, fixed-step rk4 at
+// 90 % of the stable step (gear/cable_benchmark.cpp). Reports node-steps per second and the
+// real-time factor as counters.
+#include <benchmark/benchmark.h>
+
+#include <sstream>
+
+#include "gear/cable_benchmark.hpp"
+
+static void BM_CableInWaves(benchmark::State& state) {
+  const int segments = static_cast<int>(state.range(0));
+  double node_steps = 0.0, rtf = 0.0;
+  for (auto _ : state) {
+    std::ostringstream quiet;
+    const auto r = icesim::gear::run_cable_benchmark(segments, 2.0, quiet);
+    node_steps = r.node_steps_per_s;
+    rtf = r.real_time_factor;
+  }
+  state.counters["node_steps_per_s"] = node_steps;
+  state.counters["real_time_factor"] = rtf;
+}
+BENCHMARK(BM_CableInWaves)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();

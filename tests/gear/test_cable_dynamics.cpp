@@ -1,0 +1,106 @@
+// Dynamic verification: hanging-chain frequencies (Bessel J0 zeros) and energy conservation.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+#include "gear/cable_block.hpp"
+#include "tests/gear/cable_test_util.hpp"
+
+namespace icesim::gear {
+namespace {
+
+TEST(CableDynamics, HangingChainFrequenciesMatchBesselZeros) {
+  // Small oscillations of a uniform chain hanging from a point: omega_n = (j_{0,n}/2) sqrt(g/L)
+  // (Bernoulli 1732; e.g. Irvine 1981 sec. 1.4). Eigen-analysis of the linearised lumped model.
+  const int segs = 40;
+  const double length = 10.0, g = 9.80665, mu = 1.0, ea = 1.0e8;
+  CableSection s;
+  s.segments = segs;
+  s.segment_length_m = length / segs;
+  s.mass_per_length_kg_m = mu;
+  s.axial_stiffness_n = ea;
+  CableParams p;
+  p.sections = {s};
+  p.top_position_m = {0, 0, 0};
+  p.bottom_position_m = {0, 0, -length};
+  core::System sys;
+  auto& cable =
+      static_cast<CableBlock&>(sys.add(std::make_unique<CableBlock>("chain", p, nullptr)));
+  sys.finalize();
+  std::vector<double> x(sys.state_size());
+  sys.initial_state(x);
+  const std::size_t n = cable.node_count();
+  // Static equilibrium: segment j carries the weight of the lumped masses below it.
+  const double ls = s.segment_length_m;
+  double z = 0.0;
+  for (int j = 0; j < segs; ++j) {
+    const double tension = g * mu * ls * (segs - j - 0.5);
+    z -= ls * (1.0 + tension / ea);
+    x[2 * n + static_cast<std::size_t>(j) + 1] = z;
+  }
+  // Transverse stiffness: K_ik = d a_x(i) / d x(k) over the free nodes, by central differences.
+  std::vector<double> dx(x.size());
+  Eigen::MatrixXd k(segs, segs);
+  const double h = 1e-6;
+  for (int c = 0; c < segs; ++c) {
+    std::vector<double> xp = x, xm = x;
+    xp[static_cast<std::size_t>(c) + 1] += h;
+    xm[static_cast<std::size_t>(c) + 1] -= h;
+    std::vector<double> dp(x.size()), dm(x.size());
+    sys.evaluate(0.0, 0.0, 0.0, xp, dp);
+    sys.evaluate(0.0, 0.0, 0.0, xm, dm);
+    for (int r = 0; r < segs; ++r) {
+      const std::size_t iv = 3 * n + static_cast<std::size_t>(r) + 1;  // x-velocity rate of node
+      k(r, c) = (dp[iv] - dm[iv]) / (2 * h);
+    }
+  }
+  Eigen::EigenSolver<Eigen::MatrixXd> es(-k);
+  std::vector<double> omega;
+  for (int i = 0; i < segs; ++i) omega.push_back(std::sqrt(es.eigenvalues()[i].real()));
+  std::sort(omega.begin(), omega.end());
+  const double j0[3] = {2.404825557695773, 5.520078110286311, 8.653727912911012};
+  for (int m = 0; m < 3; ++m) {
+    const double exact = 0.5 * j0[m] * std::sqrt(g / length);
+    std::printf("chain mode %d: %.5f vs %.5f rad/s (%.3f %%)\n", m + 1,
+                omega[static_cast<std::size_t>(m)], exact,
+                100 * (omega[static_cast<std::size_t>(m)] / exact - 1));
+    // 2 %: the brief's bound; 40 lumped masses reproduce mode 3 to O((3/40)^2) ~ 0.5 %.
+    EXPECT_NEAR(omega[static_cast<std::size_t>(m)], exact, 0.02 * exact);
+  }
+}
+
+TEST(CableDynamics, SwingingLineKeepsEnergyWithRk4) {
+  // No water, no damping: a line released 30 degrees from the vertical swings; kinetic + gravity
+  // + strain energy is conserved by the model, and rk4 at 40 % of the stable step loses only
+  // what its O(dt^4) error and its damping of the fastest axial modes take.
+  CableSection s;
+  s.segments = 20;
+  s.segment_length_m = 0.5;
+  s.mass_per_length_kg_m = 1.0;
+  s.axial_stiffness_n = 1.0e5;
+  CableParams p;
+  p.sections = {s};
+  p.top_position_m = {0, 0, 0};
+  p.bottom_position_m = {10.0 * std::sin(0.5236), 0, -10.0 * std::cos(0.5236)};
+  core::System sys;
+  auto& cable = static_cast<CableBlock&>(sys.add(std::make_unique<CableBlock>("line", p, nullptr)));
+  sys.finalize();
+  std::vector<double> x(sys.state_size());
+  sys.initial_state(x);
+  sys.evaluate_outputs(0.0, x);
+  const double e0 = testing::output(sys, 0, "mechanical_energy")[0];
+  // Scale: the potential energy the swing exchanges, m g L (1 - cos 30 deg) / 2.
+  const double scale = 10.0 * 9.80665 * 10.0 * (1 - std::cos(0.5236)) / 2;
+  double worst = 0.0;
+  testing::run_rk4(sys, x, 0.4 * cable.stable_step_limit(), 4.0, [&](double) {
+    worst = std::max(worst, std::abs(testing::output(sys, 0, "mechanical_energy")[0] - e0));
+  });
+  std::printf("energy: worst drift %.3e J of swing energy %.3f J (%.4f %%)\n", worst, scale,
+              100 * worst / scale);
+  EXPECT_LT(worst, 0.01 * scale);
+}
+
+}  // namespace
+}  // namespace icesim::gear

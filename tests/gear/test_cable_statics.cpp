@@ -1,0 +1,114 @@
+// Static verification of the cable block: the elastic catenary with part of the line on the
+// seabed, and a weighted rope in a uniform current.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gear/cable_block.hpp"
+#include "tests/gear/cable_test_util.hpp"
+#include "tests/gear/uniform_current_water.hpp"
+#include "tests/verification/elastic_catenary.hpp"
+
+namespace icesim::gear {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+TEST(CableStatics, ElasticCatenaryWithSeabedMatchesAnalytic) {
+  // 100 m chain-like line, anchor on a 30 m deep seabed, fairlead at the surface 80 m away.
+  const double depth = 30.0, span = 80.0;
+  CableSection s;
+  s.segments = 50;
+  s.segment_length_m = 2.0;
+  s.mass_per_length_kg_m = 10.0;
+  s.diameter_m = 0.05;
+  s.axial_stiffness_n = 1.0e6;
+  s.internal_damping_n_s = 2.0e4;
+  CableParams p;
+  p.sections = {s};
+  p.top_end = EndKind::kFixed;
+  p.bottom_end = EndKind::kFixed;
+  p.top_position_m = {span, 0.0, 0.0};
+  p.bottom_position_m = {0.0, 0.0, -depth};
+  p.settling_damping_1_s = 0.5;         // settle quickly; vanishes with the velocities at rest
+  p.seabed.friction_coefficient = 0.0;  // the analytic solution is frictionless (C_B = 0)
+  auto water = std::make_shared<testing::UniformCurrentWater>(core::Vec3::Zero(), depth);
+  core::System sys;
+  auto& cable = static_cast<CableBlock&>(sys.add(std::make_unique<CableBlock>("cable", p, water)));
+  sys.finalize();
+  std::vector<double> x(sys.state_size());
+  sys.initial_state(x);
+  testing::run_rk4(sys, x, 0.8 * cable.stable_step_limit(), 80.0, [](double) {});
+  sys.evaluate_outputs(80.0, x);
+
+  const double area = 0.25 * kPi * s.diameter_m * s.diameter_m;
+  const double w = (s.mass_per_length_kg_m - 1025.0 * area) * 9.80665;  // submerged weight, N/m
+  const auto exact = verification::elastic_catenary(span, depth, 100.0, w, s.axial_stiffness_n);
+  ASSERT_GT(exact.grounded_length_m, 10.0);  // the case really has line on the seabed
+  const double tension = testing::output(sys, 0, "top_tension")[0];
+  // Grounded length from the seabed reaction: it carries the submerged weight of the grounded
+  // line except the anchor node's half segment, which the anchor holds.
+  const double bed = testing::output(sys, 0, "seabed_normal_force")[0];
+  const double grounded = bed / w + 0.5 * s.segment_length_m;
+  RecordProperty("tension_model_n", std::to_string(tension));
+  RecordProperty("tension_exact_n", std::to_string(exact.fairlead_tension_n()));
+  RecordProperty("grounded_model_m", std::to_string(grounded));
+  RecordProperty("grounded_exact_m", std::to_string(exact.grounded_length_m));
+  std::printf("catenary: T %.3f vs %.3f N; grounded %.4f vs %.4f m\n", tension,
+              exact.fairlead_tension_n(), grounded, exact.grounded_length_m);
+  // 1 %: the brief's criterion; the lumped line's error is O(segment length^2) well below it.
+  EXPECT_NEAR(tension, exact.fairlead_tension_n(), 0.01 * exact.fairlead_tension_n());
+  EXPECT_NEAR(grounded, exact.grounded_length_m, 0.01 * exact.grounded_length_m);
+  // The horizontal force on the fairlead is H.
+  const auto wr = testing::output(sys, 0, "top_wrench");
+  EXPECT_NEAR(-wr[0], exact.horizontal_n, 0.01 * exact.horizontal_n);
+  // At rest: every free node's velocity is tiny (the settling damping no longer matters).
+  const auto vel =
+      std::span<const double>(x).subspan(3 * cable.node_count(), 3 * cable.node_count());
+  for (double v : vel) EXPECT_LT(std::abs(v), 1e-3);
+}
+
+TEST(CableStatics, WeightedRopeInCurrentSettlesAtDragAngle) {
+  // A neutrally buoyant, drag-free rope carries a clump weight with drag: at rest the rope is
+  // straight and leans at tan(theta) = D / W_submerged, D = 1/2 rho Cd A U^2 (Morison drag).
+  const double u = 0.5, rho = 1025.0, g = 9.80665;
+  CableSection s;
+  s.segments = 10;
+  s.segment_length_m = 2.0;
+  s.diameter_m = 0.02;
+  s.mass_per_length_kg_m = rho * 0.25 * kPi * s.diameter_m * s.diameter_m;  // neutral
+  s.axial_stiffness_n = 1.0e5;
+  s.internal_damping_n_s = 1.0e3;
+  s.normal_drag_coefficient = 0.0;
+  s.tangential_drag_coefficient = 0.0;
+  PointMass clump{10, 50.0, 0.01, 0.5, 1.0, 0.5};
+  CableParams p;
+  p.sections = {s};
+  p.point_masses = {clump};
+  p.top_position_m = {0, 0, -1.0};
+  p.bottom_position_m = {0, 0, -21.0};
+  p.settling_damping_1_s = 1.0;
+  auto water = std::make_shared<testing::UniformCurrentWater>(core::Vec3(u, 0, 0));
+  core::System sys;
+  auto& cable = static_cast<CableBlock&>(sys.add(std::make_unique<CableBlock>("cable", p, water)));
+  sys.finalize();
+  std::vector<double> x(sys.state_size());
+  sys.initial_state(x);
+  testing::run_rk4(sys, x, 0.8 * cable.stable_step_limit(), 60.0, [](double) {});
+  const std::size_t n = cable.node_count();
+  const double dx = x[n - 1] - x[0], dz = x[3 * n - 1] - x[2 * n];
+  const double drag = 0.5 * rho * clump.drag_coefficient * clump.drag_area_m2 * u * u;
+  const double weight = (clump.mass_kg - rho * clump.volume_m3) * g;
+  const double expected = drag / weight;
+  std::printf("current: tan(theta) %.6f vs %.6f (bottom velocity %.2e %.2e m/s)\n", dx / -dz,
+              expected, x[3 * n + n - 1], x[5 * n + n - 1]);
+  // 0.1 %: the state is at rest to ~1e-6 m/s, so only the settling residue remains.
+  EXPECT_NEAR(dx / -dz, expected, 1e-3 * expected);
+  // Straight: the middle node lies on the chord.
+  const std::size_t m = n / 2;
+  const double frac = (x[2 * n + m] - x[2 * n]) / dz;
+  EXPECT_NEAR(x[m], x[0] + frac * dx, 1e-3);
+}
+
+}  // namespace
+}  // namespace icesim::gear
