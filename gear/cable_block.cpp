@@ -196,6 +196,7 @@ void CableBlock::compute(const core::StepContext& c, core::ConstStateView xs) co
     w.vx[n - 1] = w.vy[n - 1] = w.vz[n - 1] = 0.0;
   }
   const double top_len = xs[top_len_][0];
+  const double top_rate = winch_rate(t, top_len);
 
   // Water at all nodes in one batch call.
   if (water_) {
@@ -220,7 +221,8 @@ void CableBlock::compute(const core::StepContext& c, core::ConstStateView xs) co
     if (e > 0.0) {
       const double de = (qx * (w.vx[j + 1] - w.vx[j]) + qy * (w.vy[j + 1] - w.vy[j]) +
                          qz * (w.vz[j + 1] - w.vz[j])) /
-                        l0;
+                            l0 -
+                        (j == 0 ? l / (l0 * l0) * top_rate : 0.0);  // d(l/l0)/dt, l0 may vary
       tension = std::fmax(0.0, seg_.ea[j] * e + seg_.c_int[j] * de);
       energy += 0.5 * seg_.ea[j] * e * e * l0;  // strain energy of a taut segment
     }
@@ -390,14 +392,18 @@ void CableBlock::derivatives(const core::StepContext& c, core::ConstStateView x,
     dv[n + i] = (w.fy[i] - k * ty) / alpha;
     dv[2 * n + i] = (w.fz[i] - k * tz) / alpha;
   }
-  double rate = p_.winch.length_rate(c.time());
-  const double top_len = x[top_len_][0];
+  const double rate = winch_rate(c.time(), x[top_len_][0]);
+  dx[top_len_][0] = rate;
+  dx[hauled_][0] = -rate * seg_.mu[0];  // mass per length of the top segment into the winch
+}
+
+double CableBlock::winch_rate(double t, double top_len) const {
+  const double rate = p_.winch.length_rate(t);
   // Hauling stops at the last allowed segment once it is as short as the winch lets it get.
   if (rate < 0.0 && seg_l0_.size() <= static_cast<std::size_t>(p_.winch.minimum_segments) &&
       top_len <= p_.winch.remove_fraction * seg_.nominal[0])
-    rate = 0.0;
-  dx[top_len_][0] = rate;
-  dx[hauled_][0] = -rate * seg_.mu[0];  // mass per length of the top segment into the winch
+    return 0.0;
+  return rate;
 }
 
 core::Vec3 CableBlock::water_entry_point(std::span<const double> x, std::span<const double> y,
@@ -431,7 +437,10 @@ core::EventResult CableBlock::after_step(const core::StepContext& c, core::State
   bool changed = false;
   const auto min_segments = static_cast<std::size_t>(p_.winch.minimum_segments);
   // Hauling: take node 1 into the winch, merge the two top segments.
-  while (top_len < p_.winch.remove_fraction * seg_.nominal[0] && seg_l0_.size() > min_segments) {
+  // Only the direction the winch turns acts, so a merge is never undone by a split.
+  const bool hauling = p_.winch.speed_m_s > 0.0, paying = p_.winch.speed_m_s < 0.0;
+  while (hauling && top_len < p_.winch.remove_fraction * seg_.nominal[0] &&
+         seg_l0_.size() > min_segments) {
     const core::Vec3 x1 = node(1), x2 = node(2 < n ? 2 : 1);
     const double chord = (x2 - top).norm();
     const double l_new = merged_unstretched_length(chord, (x2 - x1).norm(), seg_l0_[1]);
@@ -450,7 +459,7 @@ core::EventResult CableBlock::after_step(const core::StepContext& c, core::State
     changed = true;
   }
   // Paying out: split the top segment, a new node one nominal length above node 1.
-  while (top_len > p_.winch.insert_fraction * seg_.nominal[0]) {
+  while (paying && top_len > p_.winch.insert_fraction * seg_.nominal[0]) {
     const double nominal = seg_.nominal[0];
     const double s = nominal / top_len;  // share of the top segment below the new node
     const core::Vec3 x1 = node(1);

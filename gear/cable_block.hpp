@@ -56,6 +56,7 @@ class CableBlock final : public core::Block {
   };
   void compute(const core::StepContext& c, core::ConstStateView x) const;
   void resize_workspace();
+  double winch_rate(double t, double top_len) const;  // d(top unstretched length)/dt
   core::Vec3 top_point(const core::StepContext& c, core::Twist* twist, core::Pose* pose) const;
 
   CableParams p_;

@@ -66,7 +66,7 @@ TEST(CableDynamics, HangingChainFrequenciesMatchBesselZeros) {
     std::printf("chain mode %d: %.5f vs %.5f rad/s (%.3f %%)\n", m + 1,
                 omega[static_cast<std::size_t>(m)], exact,
                 100 * (omega[static_cast<std::size_t>(m)] / exact - 1));
-    // 2 %: the brief's bound; 40 lumped masses reproduce mode 3 to O((3/40)^2) ~ 0.5 %.
+    // 2 %: the brief's bound; 40 lumped masses reproduce mode 3 to O((3/40)^2): 1 % measured.
     EXPECT_NEAR(omega[static_cast<std::size_t>(m)], exact, 0.02 * exact);
   }
 }
@@ -99,7 +99,10 @@ TEST(CableDynamics, SwingingLineKeepsEnergyWithRk4) {
   });
   std::printf("energy: worst drift %.3e J of swing energy %.3f J (%.4f %%)\n", worst, scale,
               100 * worst / scale);
-  EXPECT_LT(worst, 0.01 * scale);
+  // Measured 0.056 %: rk4's phase error is O((omega dt)^4) for the swing, and it damps the
+  // fastest axial modes by ~(omega dt)^6 / 72 per step, which hold little of the energy. The
+  // bound leaves a 4x margin over the measurement; a wrong force law drifts by tens of %.
+  EXPECT_LT(worst, 0.0025 * scale);
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ TEST(CableStatics, ElasticCatenaryWithSeabedMatchesAnalytic) {
   s.mass_per_length_kg_m = 10.0;
   s.diameter_m = 0.05;
   s.axial_stiffness_n = 1.0e6;
-  s.internal_damping_n_s = 2.0e4;
+  s.internal_damping_n_s = 2.0e3;
   CableParams p;
   p.sections = {s};
   p.top_end = EndKind::kFixed;
@@ -71,22 +71,24 @@ TEST(CableStatics, ElasticCatenaryWithSeabedMatchesAnalytic) {
 TEST(CableStatics, WeightedRopeInCurrentSettlesAtDragAngle) {
   // A neutrally buoyant, drag-free rope carries a clump weight with drag: at rest the rope is
   // straight and leans at tan(theta) = D / W_submerged, D = 1/2 rho Cd A U^2 (Morison drag).
-  const double u = 0.5, rho = 1025.0, g = 9.80665;
+  // Drag overdamps the swing (slow mode rate ~ (W/L) / (rho Cd A U)), so the rope is short and
+  // the clump heavy enough to settle to ~1e-6 within the run.
+  const double u = 1.0, rho = 1025.0, g = 9.80665;
   CableSection s;
   s.segments = 10;
-  s.segment_length_m = 2.0;
+  s.segment_length_m = 1.0;
   s.diameter_m = 0.02;
   s.mass_per_length_kg_m = rho * 0.25 * kPi * s.diameter_m * s.diameter_m;  // neutral
   s.axial_stiffness_n = 1.0e5;
-  s.internal_damping_n_s = 1.0e3;
+  s.internal_damping_n_s = 50.0;
   s.normal_drag_coefficient = 0.0;
   s.tangential_drag_coefficient = 0.0;
-  PointMass clump{10, 50.0, 0.01, 0.5, 1.0, 0.5};
+  PointMass clump{10, 170.0, 0.01, 0.5, 1.0, 0.5};
   CableParams p;
   p.sections = {s};
   p.point_masses = {clump};
   p.top_position_m = {0, 0, -1.0};
-  p.bottom_position_m = {0, 0, -21.0};
+  p.bottom_position_m = {0, 0, -11.0};
   p.settling_damping_1_s = 1.0;
   auto water = std::make_shared<testing::UniformCurrentWater>(core::Vec3(u, 0, 0));
   core::System sys;

@@ -17,7 +17,7 @@ CableParams pot_line(double speed) {
   s.mass_per_length_kg_m = 0.5;
   s.diameter_m = 0.02;
   s.axial_stiffness_n = 1.0e5;
-  s.internal_damping_n_s = 1.0e3;
+  s.internal_damping_n_s = 50.0;
   CableParams p;
   p.sections = {s};
   p.point_masses = {PointMass{30, 20.0, 0.005, 0.3, 1.2, 0.5}};  // a pot at the bottom
