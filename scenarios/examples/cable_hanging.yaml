@@ -9,7 +9,7 @@ simulation:
   seed: 1
   integrator:
     method: rk4
-    step: 0.002       # s; the cable's axial limit here is about 4 ms (icesim check prints it)
+    step: 0.0004      # s; the axial limit with the winch is about 0.5 ms (icesim check prints it)
 blocks:
   - type: cable
     name: pot_line

@@ -1,5 +1,6 @@
 // Parameter validation, YAML reading through the registry, and the stable-step refusal.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include "core/errors.hpp"
 #include "core/simulation.hpp"
@@ -63,6 +64,32 @@ TEST(CableParams, FrameworkRefusesAStepAboveTheAxialLimit) {
   EXPECT_THROW(core::check_stable_step(sys, s), core::InputError);
   s.step_s = 0.9e-3;
   EXPECT_NO_THROW(core::check_stable_step(sys, s));
+}
+
+}  // namespace
+}  // namespace icesim::gear
+
+namespace icesim::gear {
+namespace {
+
+TEST(CableParams, ExampleScenarioBuildsAndItsStepIsStable) {
+  const YAML::Node doc =
+      YAML::LoadFile(std::string(ICESIM_SOURCE_DIR) + "/scenarios/examples/cable_hanging.yaml");
+  const YAML::Node block = doc["blocks"][0];
+  ASSERT_EQ(block["type"].as<std::string>(), "cable");
+  core::BlockRegistry reg;
+  register_gear_blocks(reg);
+  auto src = std::make_shared<core::ParamSource>();
+  core::ParamReader r(block, src, YAML::Node(YAML::NodeType::Map));
+  core::BuildContext ctx;
+  core::System sys;
+  sys.add((*reg.find("cable"))(block["name"].as<std::string>(), r, ctx));
+  sys.finalize();
+  core::IntegratorSettings s;
+  s.method = doc["simulation"]["integrator"]["method"].as<std::string>();
+  s.step_s = doc["simulation"]["integrator"]["step"].as<double>();
+  std::string reason;
+  EXPECT_NO_THROW(core::check_stable_step(sys, s)) << sys.stable_step_limit(&reason) << reason;
 }
 
 }  // namespace
