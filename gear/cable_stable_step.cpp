@@ -48,7 +48,7 @@ StableStep cable_stable_step(std::span<const double> m, std::span<const double> 
   r.precision(4);
   r << (worst_is_damping ? "internal/seabed damping rate " : "axial wave-speed limit, omega_max ")
     << worst << (worst_is_damping ? " 1/s" : " rad/s") << " at node " << worst_node << " (mass "
-    << m[worst_node] << " kg): dt < 2/omega_max";
+    << m[worst_node] << " kg): dt < 2/" << (worst_is_damping ? "lambda_max" : "omega_max");
   s.reason = r.str();
   return s;
 }

@@ -14,9 +14,9 @@ blocks:
   - type: cable
     name: pot_line
     sections:
-      - {segments: 20, segment_length: 1.0, mass_per_length: 0.2, diameter: 0.014, ea: 2.0e5, internal_damping: 200}
+      - {segments: 20, segment_length: 1.0, mass_per_length: 0.2, diameter: 0.014, ea: 2.0e5, internal_damping: 20}
       - {segments: 2, segment_length: 0.5, mass_per_length: 30.0, diameter: 0.4, ea: 2.0e6, cd_normal: 1.5}
-      - {segments: 20, segment_length: 1.0, mass_per_length: 0.2, diameter: 0.014, ea: 2.0e5, internal_damping: 200}
+      - {segments: 20, segment_length: 1.0, mass_per_length: 0.2, diameter: 0.014, ea: 2.0e5, internal_damping: 20}
     point_masses:
       - {node: 42, mass: 30.0, volume: 0.01, drag_area: 0.4, cd: 1.2, ca: 0.5}
     top: {end: fixed, position: [0, 0, 2.0]}
