@@ -1,4 +1,5 @@
 #include "core/block_registry.hpp"
+#include "gear/register_gear_blocks.hpp"
 #include "hydro/sea_state_reader.hpp"
 #include "tools/cli.hpp"
 
@@ -8,6 +9,7 @@ const core::BlockRegistry& block_catalog() {
   static const core::BlockRegistry registry = [] {
     core::BlockRegistry r;
     core::register_core_blocks(r);
+    gear::register_gear_blocks(r);
     r.set_environment(hydro::make_environment);
     return r;
   }();

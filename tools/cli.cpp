@@ -21,6 +21,7 @@ struct Command {
 const std::map<std::string, Command>& commands() {
   static const std::map<std::string, Command> c = {
       {"run", {command_run, "run a scenario and write DIR/results.h5"}},
+      {"bench", {command_bench, "throughput benchmarks: bench cable --nodes N [--seconds S]"}},
       {"check", {command_check, "validate a scenario and print it fully resolved; runs nothing"}},
       {"ice-field", {command_ice_field, "generate a broken-ice floe field (CSV or HDF5)"}},
       {"waves", {command_waves, "synthesise a JONSWAP/PM wave elevation series (HDF5 or CSV)"}},

@@ -15,6 +15,7 @@ int command_run(const std::vector<std::string>& args);
 int command_check(const std::vector<std::string>& args);
 int command_waves(const std::vector<std::string>& args);
 int command_ice_field(const std::vector<std::string>& args);
+int command_bench(const std::vector<std::string>& args);
 
 // The registry of every block type of every module.
 const core::BlockRegistry& block_catalog();
