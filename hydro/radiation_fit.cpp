@@ -106,8 +106,12 @@ RadiationPairModel fit_radiation_pair(const RetardationFunction& k, int force_do
   double best_error = std::numeric_limits<double>::infinity();
   int best_order = 0;
   int unstable = 0, not_passive = 0;
+  int rank = top;
   for (int r = options.min_order; r <= top; ++r) {
-    if (!(sv[r - 1] > 1e-13 * sv[0])) break;  // beyond the numerical rank
+    if (!(sv[r - 1] > 1e-13 * sv[0])) {  // beyond the numerical rank of the Hankel matrix
+      rank = r - 1;
+      break;
+    }
     const Eigen::VectorXd s_half = sv.head(r).cwiseSqrt();
     const Eigen::MatrixXd obs = svd.matrixU().leftCols(r) * s_half.asDiagonal();  // O = U S^1/2
     const Eigen::MatrixXd ctr = s_half.asDiagonal() * svd.matrixV().leftCols(r).transpose();
@@ -160,6 +164,7 @@ RadiationPairModel fit_radiation_pair(const RetardationFunction& k, int force_do
   }
   s << "; " << unstable << " orders were unstable or had no real logarithm";
   if (diagonal) s << ", " << not_passive << " were not passive";
+  if (rank < top) s << ", orders above the numerical rank " << rank << " were not tried";
   s << ". Raise radiation_fit.max_order or radiation_fit.tolerance, or check B(w) and the "
        "retardation duration";
   throw core::RunError(s.str());
