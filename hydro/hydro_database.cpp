@@ -115,7 +115,7 @@ void HydroDatabase::validate(const std::string& where, double symmetry_tolerance
   }
   if (has_hydrostatic_stiffness) {
     // C is not symmetric in general (C_35 vs C_53 differ when the reference point is off the
-    // waterplane centre; WAMIT manual section 3.1), so only finiteness is required.
+    // waterplane centre; WAMIT User Manual, hydrostatics output), so only finiteness is required.
     check_matrix(hydrostatic_stiffness, where + ".hydrostatic_stiffness", false, 0.0);
   }
   for (std::size_t k = 0; k < heading_rad.size(); ++k) {

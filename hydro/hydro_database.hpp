@@ -69,7 +69,8 @@ struct HydroDatabase {
   // positive and finite; frequencies are not strictly ascending, positive and finite; array sizes
   // disagree; any value is not finite; A(w), A(0), A(inf), B(w) or C are not symmetric within
   // symmetry_tolerance (relative to sqrt(|X_ii X_jj|) or the largest entry: zero-speed radiation
-  // coefficients are symmetric, Newman 1977 section 6.18); or a radiation model is invalid.
+  // coefficients are symmetric, Newman 1977, Marine Hydrodynamics, ch. 6); or a radiation model is
+  // invalid.
   void validate(const std::string& where = "hydro_database",
                 double symmetry_tolerance = 1e-3) const;
 };

@@ -1,7 +1,7 @@
 #pragma once
 // Identification of radiation state-space models from the retardation function by Kung's
 // Hankel-SVD realisation (Kung 1978; Kristiansen, Egeland & Perez 2005 / Kristiansen & Egeland
-// 2003; Taghipour, Perez & Moan 2008, section 3.2):
+// 2003; Taghipour, Perez & Moan 2008):
 //   1. sample g_k = K(k h), h = q dt (q >= 1 decimates to keep the Hankel matrix small);
 //   2. Hankel matrix H_ik = g_(i+k), i, k = 0..m-1; SVD H = U S V^T;
 //   3. for order r: O = U_r S_r^(1/2), R = S_r^(1/2) V_r^T, so that g_k = c Phi^k b with

@@ -38,7 +38,7 @@ void RadiationPairModel::validate(const std::string& where) const {
 }
 
 std::complex<double> RadiationPairModel::frequency_response(double omega_rad_s) const {
-  // K(jw) = C (jw I - A)^-1 B + D   (Perez & Fossen 2008, eq. 9)
+  // K(jw) = C (jw I - A)^-1 B + D   (Perez & Fossen 2008, MIC 29(1))
   const auto n = a.rows();
   Eigen::MatrixXcd m = -a.cast<std::complex<double>>();
   m.diagonal().array() += std::complex<double>(0.0, omega_rad_s);
@@ -98,7 +98,7 @@ void RadiationStateSpace::derivatives(std::span<const double> z, const core::Vec
     const double* bp = b_.data() + offset_[p];
     const double u = velocity[velocity_dof_[p]];
     for (std::size_t r = 0; r < n; ++r) {
-      double s = bp[r] * u;  // z' = A z + B u   (Perez & Fossen 2008, eq. 12)
+      double s = bp[r] * u;  // z' = A z + B u   (Perez & Fossen 2008, MIC 29(1))
       const double* row = ap + r * n;
       for (std::size_t k = 0; k < n; ++k) s += row[k] * zp[k];
       dzp[r] = s;

@@ -2,7 +2,8 @@
 // Linear state-space replacement of the Cummins radiation convolution
 //   mu_i(t) = sum_j integral_0^t K_ij(t - s) xdot_j(s) ds          (Cummins 1962)
 // by one single-input single-output model per DOF pair (i, j):
-//   z' = A z + B xdot_j,   mu_ij = C z + D xdot_j,   D = 0            (Perez & Fossen 2008, eq. 12)
+//   z' = A z + B xdot_j,   mu_ij = C z + D xdot_j,   D = 0            (Perez & Fossen 2008, MIC
+//   29(1))
 // whose impulse response C exp(A t) B approximates K_ij(t).
 #include <Eigen/Core>
 #include <complex>
@@ -30,8 +31,8 @@ struct RadiationPairModel {
   // Shapes, finite entries and stability (every eigenvalue of A with negative real part);
   // throws core::InputError naming `where`.
   void validate(const std::string& where) const;
-  // K(jw) = C (jw I - A)^-1 B + D  =  B_ij(w) + j w (A_ij(w) - A_inf,ij)   (Perez & Fossen 2008,
-  // eq. 9)
+  // K(jw) = C (jw I - A)^-1 B + D  =  B_ij(w) + j w (A_ij(w) - A_inf,ij)
+  // (Perez & Fossen 2008, MIC 29(1))
   std::complex<double> frequency_response(double omega_rad_s) const;
   // Impulse response C exp(A k dt) B for k = 0 .. n-1 (the model's K(t)).
   std::vector<double> impulse_response(double time_step_s, std::size_t n) const;

@@ -16,7 +16,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// The FFTW planner is not thread-safe (FFTW manual, section 5.4): serialise planning.
+// The FFTW planner is not thread-safe (FFTW manual, "Thread safety"): serialise planning.
 std::mutex& fftw_planner_mutex() {
   static std::mutex m;
   return m;
@@ -53,7 +53,7 @@ void check_curve(std::span<const double> omega, std::span<const double> b) {
 }
 
 // Monotone piecewise-cubic Hermite slopes (Fritsch & Carlson 1980; end slopes by the
-// shape-preserving three-point formula of Moler, Numerical Computing with MATLAB, section 3.4).
+// shape-preserving three-point formula of Moler, Numerical Computing with MATLAB, ch. 3, pchip).
 std::vector<double> pchip_slopes(const std::vector<double>& x, const std::vector<double>& y) {
   const std::size_t n = x.size();
   std::vector<double> h(n - 1), delta(n - 1), d(n, 0.0);

@@ -1,10 +1,8 @@
 #pragma once
 // Retardation (memory) function of the Cummins equation from tabulated radiation damping:
-//   K(t) = (2/pi) integral_0^inf B(w) cos(w t) dw          (Ogilvie 1964; Perez & Fossen 2008, eq.
-//   4)
+//   K(t) = (2/pi) integral_0^inf B(w) cos(w t) dw          (Ogilvie 1964; Perez & Fossen 2008)
 // and Ogilvie's relation back to the added mass:
-//   A(w) - A_inf = -(1/w) integral_0^inf K(t) sin(w t) dt  (Ogilvie 1964; Perez & Fossen 2008, eq.
-//   5)
+//   A(w) - A_inf = -(1/w) integral_0^inf K(t) sin(w t) dt  (Ogilvie 1964; Perez & Fossen 2008)
 //
 // Resampling: B is interpolated on a uniform grid w_k = k dw, k = 0..N, by a monotone cubic
 // (Fritsch & Carlson 1980). Below the first tabulated frequency the curve runs to B(0) = 0 unless a
@@ -19,8 +17,9 @@
 //
 // Evaluation: with dw = pi / (2 T) (T = duration) and N = 2 T / dt, the trapezoidal rule
 //   K(t_k) = (dw/pi) [B_0 + (-1)^k B_N + 2 sum_{m=1}^{N-1} B_m cos(pi m k / N)]
-// is exactly FFTW's REDFT00 (DCT-I) of size N + 1 (FFTW manual, section 4.8.3). The trapezoidal
-// rule aliases K(t) with period 2 pi / dw = 4 T, so K on [0, T] is clean when K has decayed by 3T.
+// is exactly FFTW's REDFT00 (DCT-I) of size N + 1 (FFTW manual, "Real even/odd DFTs"). The
+// trapezoidal rule aliases K(t) with period 2 pi / dw = 4 T, so K on [0, T] is clean when K has
+// decayed by 3T.
 #include <span>
 #include <vector>
 
@@ -91,7 +90,7 @@ std::vector<double> damping_from_retardation(const RetardationFunction& k,
                                              std::span<const double> omega);
 
 // A_inf estimated as the mean over the frequencies of A(w) + (1/w) integral K(t) sin(w t) dt
-// (Ogilvie's relation solved for A_inf; Perez & Fossen 2008, eq. 5). `spread` receives the
+// (Ogilvie's relation solved for A_inf; Perez & Fossen 2008, MIC 29(1)). `spread` receives the
 // standard deviation of the per-frequency estimates if non-null (a quality indicator).
 double estimate_added_mass_inf(std::span<const double> omega, std::span<const double> a,
                                const RetardationFunction& k, double* spread = nullptr);

@@ -19,8 +19,8 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// Exponent k of the length scale for a DOF pair (WAMIT manual, section 4.2): translation-
-// translation k0, coupled k0 + 1, rotation-rotation k0 + 2.
+// Exponent k of the length scale for a DOF pair (WAMIT User Manual, nondimensional output):
+// translation- translation k0, coupled k0 + 1, rotation-rotation k0 + 2.
 int length_power(int i, int j, int k0) { return k0 + (i >= 3 ? 1 : 0) + (j >= 3 ? 1 : 0); }
 
 struct Row {

@@ -1,5 +1,5 @@
 #pragma once
-// Reading and writing WAMIT-format output files (WAMIT User Manual v7, chapter 4 "Output"):
+// Reading and writing WAMIT-format output files (WAMIT User Manual, "Description of output"):
 //   ROOT.1   rows  PER I J Abar [Bbar]       Abar = A / (rho L^k), Bbar = B / (rho w L^k)
 //   ROOT.3   rows  PER BETA I |X| phase Re Im   Xbar = X / (rho g L^m)  (per unit wave amplitude)
 //   ROOT.hst rows  I J Cbar                  Cbar = C / (rho g L^k)

@@ -5,7 +5,7 @@
 // (Laplace transform tables: L{e^-at cos bt} = (s+a)/((s+a)^2+b^2), L{e^-at sin bt} =
 // b/((s+a)^2+b^2), at s = j w). So B(w) = Re K(jw) = sum 2 alpha a w^2 / |(a+jw)^2+b^2|^2 >= 0
 // (passive for alpha, a > 0), B(0) = 0, B ~ w^-2 at high frequency, and A(w) - A_inf = Im K(jw) / w
-// (Perez & Fossen 2008, eq. 9). It is the impulse response of an exact order-2M model.
+// (Perez & Fossen 2008, MIC 29(1)). It is the impulse response of an exact order-2M model.
 #include <cmath>
 #include <complex>
 #include <vector>
