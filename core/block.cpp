@@ -24,6 +24,7 @@ bool Block::has_feedthrough() const {
 
 void Block::outputs(const StepContext&, ConstStateView, OutputView) const {}
 EventResult Block::after_step(const StepContext&, StateBuffer&) { return {}; }
+void Block::commit_step(const StepContext&, ConstStateView) {}
 
 void Block::resize_segments(const std::vector<std::size_t>& sizes) {
   std::size_t offset = 0;

@@ -134,6 +134,14 @@ class StateBuffer {
   std::vector<std::vector<double>> segments_;
 };
 
+// A dataset a block writes once at the end of a run (e.g. accumulated loads per hull panel).
+struct FinalDataset {
+  std::string name;  // written as /<block>/<name>
+  std::vector<double> data;
+  std::vector<std::size_t> shape;
+  std::string units;
+};
+
 struct EventResult {
   bool state_changed = false;  // values were modified: the integrator restarts from them
   bool stop = false;           // end the run normally (e.g. all gear hauled in)
@@ -166,6 +174,13 @@ class Block {
   // Discrete events between accepted steps. x holds the block's states after the step.
   virtual EventResult after_step(const StepContext& c, StateBuffer& x);
   virtual bool has_events() const { return false; }
+  // Called once per accepted step with the accepted state, before after_step(): for history that
+  // must advance exactly once per step (contact tangential springs, accumulated impulses). It
+  // cannot change the state, so it never restarts the integrator and costs no copies.
+  virtual void commit_step(const StepContext& c, ConstStateView x);
+  virtual bool has_commit_step() const { return false; }
+  // Datasets written once when the run completes.
+  virtual std::vector<FinalDataset> final_datasets() const { return {}; }
   // Largest stable fixed step this block allows for explicit methods (inf when unlimited).
   virtual double stable_step_limit() const { return std::numeric_limits<double>::infinity(); }
   // Where a stable_step_limit comes from, for the message that refuses a too-large step.

@@ -230,17 +230,23 @@ void Integrator::start(double t, const std::vector<double>& x) {
   check_arkode(ARKStepSetErrHandlerFn(m.erk, capture_error, nullptr), "ARKStepSetErrHandlerFn", t);
   check_arkode(ARKStepSetUserData(m.erk, this), "ARKStepSetUserData", t);
   if (m.table) {
-    check_arkode(ARKStepSetTables(m.erk, m.table->q, m.table->p, nullptr, m.table), "ARKStepSetTables", t);
+    check_arkode(ARKStepSetTables(m.erk, m.table->q, m.table->p, nullptr, m.table),
+                 "ARKStepSetTables", t);
   } else if (method == "heun") {
-    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, ARKODE_HEUN_EULER_2_1_2), "ARKStepSetTableNum", t);
+    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, ARKODE_HEUN_EULER_2_1_2),
+                 "ARKStepSetTableNum", t);
   } else if (method == "rk3") {
-    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, ARKODE_BOGACKI_SHAMPINE_4_2_3), "ARKStepSetTableNum", t);
+    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, ARKODE_BOGACKI_SHAMPINE_4_2_3),
+                 "ARKStepSetTableNum", t);
   } else if (method == "dopri5") {
-    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, ARKODE_DORMAND_PRINCE_7_4_5), "ARKStepSetTableNum", t);
+    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, ARKODE_DORMAND_PRINCE_7_4_5),
+                 "ARKStepSetTableNum", t);
   } else if (method == "verner6") {
-    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, ARKODE_VERNER_8_5_6), "ARKStepSetTableNum", t);
+    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, ARKODE_VERNER_8_5_6),
+                 "ARKStepSetTableNum", t);
   } else if (method == "fehlberg8") {
-    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, ARKODE_FEHLBERG_13_7_8), "ARKStepSetTableNum", t);
+    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, ARKODE_FEHLBERG_13_7_8),
+                 "ARKStepSetTableNum", t);
   }
   check_arkode(ARKStepSetMaxNumSteps(m.erk, 100000000), "ARKStepSetMaxNumSteps", t);
   if (settings_.fixed_step()) {

@@ -1,9 +1,9 @@
 #include "core/scenario.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <cctype>
 #include <sstream>
 
 #include "core/errors.hpp"

@@ -62,6 +62,7 @@ RunSummary run_simulation(System& system, const SimulationSettings& settings, Re
   const double dt_out = settings.output_interval_s;
   const auto n_out = static_cast<long>(std::floor(duration / dt_out + 1e-9));
   const bool events = system.has_events();
+  const bool commits = system.has_commit_step();
   RunSummary summary;
 
   auto sample = [&](double t) {
@@ -82,6 +83,7 @@ RunSummary run_simulation(System& system, const SimulationSettings& settings, Re
     const double t_prev = t;
     t = integrator.step(t_next, x);
     check_finite(system, x, t);
+    if (commits) system.commit_step(t, t_prev, t - t_prev, x);
     if (events) {
       bool changed = false, resized = false;
       const EventResult r = system.after_step(t, t_prev, t - t_prev, x, changed, resized);

@@ -185,6 +185,39 @@ bool System::has_events() const {
   return std::any_of(blocks_.begin(), blocks_.end(), [](const auto& b) { return b->has_events(); });
 }
 
+bool System::has_commit_step() const {
+  return std::any_of(blocks_.begin(), blocks_.end(),
+                     [](const auto& b) { return b->has_commit_step(); });
+}
+
+void System::commit_step(double t, double step_start, double step_size, std::span<const double> x) {
+  // The committing blocks' inputs must describe the accepted state: refresh the outputs of the
+  // blocks that feed them (not the committing blocks' own, which they do not read).
+  std::vector<bool> refresh(blocks_.size(), false);
+  for (std::size_t i = 0; i < blocks_.size(); ++i) {
+    if (!blocks_[i]->has_commit_step()) continue;
+    for (const auto& b : bindings_[i])
+      for (const auto& src : b.sources)
+        if (src.block != i && !blocks_[src.block]->has_commit_step()) refresh[src.block] = true;
+  }
+  for (std::size_t i : order_) {
+    if (!refresh[i]) continue;
+    gather_inputs(i);
+    const Block& b = *blocks_[i];
+    const StepContext c(t, t, 0.0, input_buffers_[i], b.input_ports());
+    b.outputs(c, ConstStateView(x.subspan(state_offsets_[i], b.state_size()), b.state_segments()),
+              OutputView(output_buffers_[i], b.output_ports()));
+  }
+  for (std::size_t i : order_) {
+    Block& b = *blocks_[i];
+    if (!b.has_commit_step()) continue;
+    gather_inputs(i);
+    const StepContext c(t, step_start, step_size, input_buffers_[i], b.input_ports());
+    b.commit_step(c,
+                  ConstStateView(x.subspan(state_offsets_[i], b.state_size()), b.state_segments()));
+  }
+}
+
 EventResult System::after_step(double t, double step_start, double step_size,
                                std::vector<double>& x, bool& changed, bool& resized) {
   changed = false;

@@ -44,6 +44,9 @@ class System {
   EventResult after_step(double t, double step_start, double step_size, std::vector<double>& x,
                          bool& changed, bool& resized);
   bool has_events() const;
+  // Block::commit_step for every block that has one, at the accepted state.
+  void commit_step(double t, double step_start, double step_size, std::span<const double> x);
+  bool has_commit_step() const;
 
   // The smallest stable step any block allows, and which block and why.
   double stable_step_limit(std::string* reason) const;

@@ -39,6 +39,10 @@ int command_run(const std::vector<std::string>& args) {
   core::Recorder recorder(results, *sc.system, meta);
   core::ProgressBar bar(sc.settings.duration_s, "icesim", !quiet);
   const core::RunSummary s = core::run_simulation(*sc.system, sc.settings, &recorder, &bar);
+  for (std::size_t b = 0; b < sc.system->block_count(); ++b)
+    for (const core::FinalDataset& d : sc.system->block(b).final_datasets())
+      recorder.write_array("/" + sc.system->block(b).name() + "/" + d.name, d.data, d.shape,
+                           d.units);
   recorder.finish(s.wall_time_s, {{"integrator_steps", static_cast<double>(s.stats.steps)},
                                   {"rhs_evaluations", static_cast<double>(s.stats.rhs_evaluations)},
                                   {"end_time", s.end_time_s}});

@@ -182,3 +182,51 @@ TEST(System, RefusesAFixedStepAboveTheStableLimit) {
 
 }  // namespace
 }  // namespace icesim
+
+namespace icesim {
+namespace {
+
+// Counts commits and checks that each sees the accepted state (x = t for dx/dt = 1).
+class Committing final : public core::Block {
+ public:
+  Committing() : Block("commit") { x_ = declare_state("x", 1, "s"); }
+  void initial_state(core::StateView x) const override { x[x_][0] = 0; }
+  void derivatives(const core::StepContext&, core::ConstStateView,
+                   core::StateView dx) const override {
+    dx[x_][0] = 1.0;
+  }
+  bool has_commit_step() const override { return true; }
+  void commit_step(const core::StepContext& c, core::ConstStateView x) override {
+    ++commits;
+    max_mismatch = std::max(max_mismatch, std::abs(x[x_][0] - c.time()));
+    step_sum += c.step_size();
+  }
+  core::StateId x_;
+  int commits = 0;
+  double max_mismatch = 0, step_sum = 0;
+};
+
+}  // namespace
+}  // namespace icesim
+
+namespace icesim {
+namespace {
+
+TEST(System, CommitStepRunsOncePerAcceptedStepAtTheAcceptedState) {
+  core::System sys;
+  auto* b = new Committing();
+  sys.add(std::unique_ptr<core::Block>(b));
+  sys.finalize();
+  core::SimulationSettings s;
+  s.duration_s = 1.0;
+  s.output_interval_s = 0.1;
+  s.integrator.method = "heun";
+  s.integrator.step_s = 0.01;
+  core::run_simulation(sys, s, nullptr, nullptr);
+  EXPECT_EQ(b->commits, 100);
+  EXPECT_LT(b->max_mismatch, 1e-12);
+  EXPECT_NEAR(b->step_sum, 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace icesim
