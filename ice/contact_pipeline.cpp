@@ -1,0 +1,408 @@
+#include "ice/contact_pipeline.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "ice/contact_kinematics.hpp"
+
+namespace icesim::ice {
+
+using core::Vec3;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Below this many items a parallel pass costs more in wake-ups than it saves.
+constexpr std::size_t kMinParallelItems = 256;
+
+}  // namespace
+
+ContactPipeline::ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes,
+                                 std::vector<double> floe_mass_kg,
+                                 std::vector<core::Mat3> floe_inertia_kg_m2,
+                                 ContactSettings settings, int threads)
+    : shapes_(std::move(floe_shapes)),
+      mass_kg_(std::move(floe_mass_kg)),
+      inertia_(std::move(floe_inertia_kg_m2)),
+      settings_(std::move(settings)),
+      history_(std::max<std::size_t>(1024, 4 * shapes_.size())),
+      threads_(std::max(1, threads)) {
+  const std::size_t n = shapes_.size();
+  if (mass_kg_.size() != n || inertia_.size() != n) {
+    throw core::InputError("contact: expected one mass and one inertia per floe shape, got " +
+                           std::to_string(n) + " shapes, " + std::to_string(mass_kg_.size()) +
+                           " masses, " + std::to_string(inertia_.size()) + " inertias");
+  }
+  if (n >= 0x7fffffffu) throw core::InputError("contact: too many floes");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(mass_kg_[i] > 0.0) || !std::isfinite(mass_kg_[i])) {
+      throw core::InputError("contact: floe " + std::to_string(i) +
+                             " mass: expected a positive number, got " +
+                             std::to_string(mass_kg_[i]));
+    }
+  }
+  settings_.validate();
+  radius_m_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    double r = 0.0;  // about the centre of mass (the body origin), not the vertex mean
+    for (const Vec3& v : shapes_[i].vertices()) r = std::max(r, v.norm());
+    radius_m_[i] = r;
+  }
+  sx_.resize(n);
+  sy_.resize(n);
+  sz_.resize(n);
+  sr_.resize(n);
+  workers_.resize(static_cast<std::size_t>(threads_));
+  for (int t = 1; t < threads_; ++t)
+    pool_.emplace_back([this, t] { worker_loop(static_cast<std::size_t>(t)); });
+}
+
+ContactPipeline::~ContactPipeline() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  for (auto& t : pool_) t.join();
+}
+
+std::size_t ContactPipeline::add_hull(core::TriangleMesh mesh) {
+  hulls_.emplace_back(std::move(mesh));
+  const std::size_t nt = hulls_.back().triangle_count();
+  for (Worker& w : workers_) {
+    if (w.stamp.size() < nt) {
+      w.stamp.assign(nt, 0);
+      w.stamp_value = 0;
+    }
+  }
+  return hulls_.size() - 1;
+}
+
+void ContactPipeline::pose_floe(const FloeSoA& floes, std::size_t i,
+                                core::PosedPolyhedron& out) const {
+  shapes_[i].transform_into(floes.pose(i), out);
+}
+
+CommonPlaneResult ContactPipeline::probe_pair(const FloeSoA& floes, std::size_t i,
+                                              std::size_t j) const {
+  core::PosedPolyhedron a, b;
+  pose_floe(floes, i, a);
+  pose_floe(floes, j, b);
+  return common_plane(a, b);
+}
+
+void ContactPipeline::parallel(std::size_t n,
+                               const std::function<void(std::size_t, std::size_t, Worker&)>& f) {
+  if (threads_ == 1 || n < kMinParallelItems) {
+    f(0, n, workers_[0]);
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    job_ = &f;
+    job_n_ = n;
+    pending_ = static_cast<std::size_t>(threads_ - 1);
+    ++generation_;
+  }
+  cv_.notify_all();
+  f(0, n / static_cast<std::size_t>(threads_), workers_[0]);  // chunk 0 on this thread
+  std::unique_lock<std::mutex> lock(mutex_);
+  done_cv_.wait(lock, [this] { return pending_ == 0; });
+  job_ = nullptr;
+}
+
+void ContactPipeline::worker_loop(std::size_t id) {
+  std::uint64_t seen = 0;
+  for (;;) {
+    const std::function<void(std::size_t, std::size_t, Worker&)>* job;
+    std::size_t n;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      cv_.wait(lock, [&] { return stop_ || generation_ != seen; });
+      if (stop_) return;
+      seen = generation_;
+      job = job_;
+      n = job_n_;
+    }
+    const std::size_t t = static_cast<std::size_t>(threads_);
+    (*job)(n * id / t, n * (id + 1) / t, workers_[id]);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      --pending_;
+    }
+    done_cv_.notify_one();
+  }
+}
+
+void ContactPipeline::narrow_range(const FloeSoA& floes, double dt_s, std::size_t begin,
+                                   std::size_t end, Worker& w) {
+  std::uint32_t posed_i = std::numeric_limits<std::uint32_t>::max();
+  core::Pose pose_a, pose_b;
+  core::Twist twist_a, twist_b;
+  for (std::size_t k = begin; k < end; ++k) {
+    const CandidatePair& p = pairs_[k];
+    PairResult& r = results_[k];
+    r.a = p.i;
+    r.b = p.j;
+    r.panel = kNoPanel;
+    r.in_contact = false;
+    if (p.i != posed_i) {  // pairs are sorted by i: each A is posed once per run
+      posed_i = p.i;
+      pose_a = floes.pose(p.i);
+      twist_a = floes.twist(p.i);
+      shapes_[p.i].transform_into(pose_a, w.posed_a);
+    }
+    pose_b = floes.pose(p.j);
+    shapes_[p.j].transform_into(pose_b, w.posed_b);
+    const ContactRecord* rec = history_.find(make_pair_key(p.i, p.j));  // low = i: sign +1
+    const Vec3* warm = rec != nullptr && rec->has_normal ? &rec->normal : nullptr;
+    const CommonPlaneResult cp = common_plane(w.posed_a, w.posed_b, warm);
+    if (!cp.in_contact || !(cp.depth_m > 0.0)) continue;
+    twist_b = floes.twist(p.j);
+    const BodyState a{&pose_a, &twist_a, mass_kg_[p.i], radius_m_[p.i]};
+    const BodyState b{&pose_b, &twist_b, mass_kg_[p.j], radius_m_[p.j]};
+    const ContactKinematics kin = contact_kinematics(cp, a, b, dt_s);
+    const ContactHistoryState h = rec != nullptr ? rec->law : ContactHistoryState{};
+    r.force = evaluate_contact(settings_.ice_ice, kin, h);
+    r.in_contact = true;
+    r.point = cp.point;
+    r.normal = cp.normal;
+    const Vec3& v = kin.relative_velocity_m_s;
+    r.slip_speed_m_s = (v - cp.normal.dot(v) * cp.normal).norm();
+  }
+}
+
+void ContactPipeline::hull_range(const FloeSoA& floes, std::size_t h, const core::Pose& pose,
+                                 const core::Twist& twist, double dt_s, std::size_t begin,
+                                 std::size_t end, Worker& w) {
+  const HullContactModel& hull = hulls_[h];
+  const auto hull_id = static_cast<std::uint32_t>(shapes_.size() + h);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const BodyState hull_body{&pose, &twist, kInf, kInf};
+  w.hull_results.clear();
+  for (std::size_t k = begin; k < end; ++k) {
+    const std::uint32_t i = hull_candidates_[k];
+    const core::Pose floe_pose = floes.pose(i);
+    const core::Twist floe_twist = floes.twist(i);
+    // The floe's bounding box in the hull frame (a cube around its sphere) selects the panels.
+    const Vec3 c = pose.to_body(floe_pose.position);
+    const Vec3 r = Vec3::Constant(radius_m_[i]);
+    w.triangles.clear();
+    hull.query(c - r, c + r, w.triangles, w.stamp, ++w.stamp_value);
+    if (w.triangles.empty()) continue;
+    shapes_[i].transform_into(floe_pose, w.posed_b);
+    const BodyState floe_body{&floe_pose, &floe_twist, mass_kg_[i], radius_m_[i]};
+    for (const std::uint32_t t : w.triangles) {
+      const CommonPlaneResult cp = common_plane_triangle(
+          pose.to_global(hull.vertex(t, 0)), pose.to_global(hull.vertex(t, 1)),
+          pose.to_global(hull.vertex(t, 2)), static_cast<int>(t), w.posed_b);
+      if (!cp.in_contact || !(cp.depth_m > 0.0)) continue;
+      // History is stored for A = the floe (the key's low id); here A is the hull: flip.
+      const ContactRecord* rec = history_.find(make_pair_key(i, hull_id, t));
+      ContactHistoryState hs;
+      if (rec != nullptr) {
+        hs = rec->law;
+        hs.tangential_force_n = -hs.tangential_force_n;
+      }
+      const ContactKinematics kin = contact_kinematics(cp, hull_body, floe_body, dt_s);
+      PairResult res;
+      res.a = static_cast<std::uint32_t>(h);
+      res.b = i;
+      res.panel = t;
+      res.in_contact = true;
+      res.point = cp.point;
+      res.normal = cp.normal;
+      res.force = evaluate_contact(settings_.ice_hull, kin, hs);
+      const Vec3& v = kin.relative_velocity_m_s;
+      res.slip_speed_m_s = (v - cp.normal.dot(v) * cp.normal).norm();
+      w.hull_results.push_back(res);
+    }
+  }
+}
+
+void ContactPipeline::run(const FloeSoA& floes, std::span<const core::Pose> hull_poses,
+                          std::span<const core::Twist> hull_twists, double dt_s,
+                          ContactOutput& out) {
+  const std::size_t n = shapes_.size();
+  if (floes.size() != n) {
+    throw core::RunError("contact: expected states of " + std::to_string(n) + " floes, got " +
+                         std::to_string(floes.size()));
+  }
+  if (hull_poses.size() != hulls_.size() || hull_twists.size() != hulls_.size()) {
+    throw core::RunError("contact: expected poses and twists of " + std::to_string(hulls_.size()) +
+                         " hulls");
+  }
+  ++timers_.calls;
+  auto t0 = Clock::now();
+  for (auto* v : {&out.fx, &out.fy, &out.fz, &out.tx, &out.ty, &out.tz}) v->assign(n, 0.0);
+  out.hull_wrench.assign(hulls_.size(), core::Wrench{});
+  out.floe_floe_contacts = out.floe_hull_contacts = out.plastic_contacts = out.sliding_contacts = 0;
+
+  // Spheres about the centres of mass.
+  for (std::size_t i = 0; i < n; ++i) {
+    sx_[i] = floes.x[i];
+    sy_[i] = floes.y[i];
+    sz_[i] = floes.z[i];
+    sr_[i] = radius_m_[i];
+  }
+  timers_.pose_s += seconds_since(t0);
+  t0 = Clock::now();
+  broadphase_.find_pairs(SphereSet{sx_, sy_, sz_, sr_}, pairs_);
+  timers_.candidate_pairs += pairs_.size();
+  timers_.broadphase_s += seconds_since(t0);
+
+  t0 = Clock::now();
+  if (results_.size() < pairs_.size()) results_.resize(pairs_.size());
+  parallel(pairs_.size(),
+           [&](std::size_t b, std::size_t e, Worker& w) { narrow_range(floes, dt_s, b, e, w); });
+  timers_.narrowphase_s += seconds_since(t0);
+
+  t0 = Clock::now();
+  hull_results_.clear();
+  hull_of_result_.clear();
+  for (std::size_t h = 0; h < hulls_.size(); ++h) {
+    const HullContactModel& hull = hulls_[h];
+    const Vec3 hc = hull_poses[h].to_global(hull.sphere_centre_body_m());
+    hull_candidates_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double rr = hull.sphere_radius_m() + radius_m_[i];
+      const double dx = floes.x[i] - hc.x(), dy = floes.y[i] - hc.y(), dz = floes.z[i] - hc.z();
+      if (dx * dx + dy * dy + dz * dz <= rr * rr)
+        hull_candidates_.push_back(static_cast<std::uint32_t>(i));
+    }
+    parallel(hull_candidates_.size(), [&](std::size_t b, std::size_t e, Worker& w) {
+      hull_range(floes, h, hull_poses[h], hull_twists[h], dt_s, b, e, w);
+    });
+    // Workers hold contiguous candidate ranges: concatenated in worker order, floe order.
+    const std::size_t used = threads_ == 1 || hull_candidates_.size() < kMinParallelItems
+                                 ? 1
+                                 : static_cast<std::size_t>(threads_);
+    for (std::size_t wi = 0; wi < used; ++wi) {
+      for (const PairResult& r : workers_[wi].hull_results) {
+        hull_results_.push_back(r);
+        hull_of_result_.push_back(static_cast<std::uint32_t>(h));
+      }
+    }
+  }
+  timers_.hull_s += seconds_since(t0);
+
+  // Reduction in a fixed order (pairs sorted by (i, j), then hulls, floes, panels).
+  t0 = Clock::now();
+  auto add = [&](std::uint32_t i, const Vec3& f, const Vec3& point, const Vec3& extra_torque) {
+    const Vec3 arm(point.x() - floes.x[i], point.y() - floes.y[i], point.z() - floes.z[i]);
+    const Vec3 m = arm.cross(f) + extra_torque;
+    out.fx[i] += f.x();
+    out.fy[i] += f.y();
+    out.fz[i] += f.z();
+    out.tx[i] += m.x();
+    out.ty[i] += m.y();
+    out.tz[i] += m.z();
+  };
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    const PairResult& r = results_[k];
+    if (!r.in_contact) continue;
+    ++out.floe_floe_contacts;
+    out.plastic_contacts += r.force.plastic ? 1 : 0;
+    out.sliding_contacts += r.force.sliding ? 1 : 0;
+    add(r.a, r.force.force_on_a_n, r.point, r.force.torque_on_a_nm);
+    add(r.b, -r.force.force_on_a_n, r.point, -r.force.torque_on_a_nm);
+  }
+  for (const PairResult& r : hull_results_) {
+    ++out.floe_hull_contacts;
+    out.plastic_contacts += r.force.plastic ? 1 : 0;
+    out.sliding_contacts += r.force.sliding ? 1 : 0;
+    core::Wrench w =
+        core::Wrench::of_force_at(r.force.force_on_a_n, r.point, hull_poses[r.a].position);
+    w.moment += r.force.torque_on_a_nm;
+    out.hull_wrench[r.a] += w;
+    add(r.b, -r.force.force_on_a_n, r.point, -r.force.torque_on_a_nm);
+  }
+  timers_.reduce_s += seconds_since(t0);
+}
+
+void ContactPipeline::evaluate(const FloeSoA& floes, std::span<const core::Pose> hull_poses,
+                               std::span<const core::Twist> hull_twists, double dt_since_commit_s,
+                               ContactOutput& out) {
+  run(floes, hull_poses, hull_twists, dt_since_commit_s, out);
+}
+
+void ContactPipeline::commit(const FloeSoA& floes, std::span<const core::Pose> hull_poses,
+                             std::span<const core::Twist> hull_twists, double step_s,
+                             ContactOutput* out) {
+  run(floes, hull_poses, hull_twists, step_s, committed_);
+  history_.begin_step();
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    const PairResult& r = results_[k];
+    if (!r.in_contact) continue;
+    ContactRecord& rec = history_.find_or_insert(make_pair_key(r.a, r.b));  // a < b: low = a
+    commit_history(rec.law, r.force);
+    rec.normal = r.normal;
+    rec.has_normal = true;
+  }
+  const auto n = static_cast<std::uint32_t>(shapes_.size());
+  for (const PairResult& r : hull_results_) {
+    // Stored for A = the floe (low id): the hull's vectors flip.
+    ContactRecord& rec = history_.find_or_insert(make_pair_key(r.b, n + r.a, r.panel));
+    rec.law.tangential_force_n = -r.force.next.tangential_force_n;
+    rec.law.max_depth_m = r.force.next.max_depth_m;
+    rec.normal = -r.normal;
+    rec.has_normal = true;
+    PanelLoads& p = hulls_[r.a].panel_loads()[r.panel];
+    const double ft = r.force.tangential_force_n.norm();
+    p.normal_impulse_n_s += r.force.normal_force_n * step_s;
+    p.tangential_impulse_n_s += ft * step_s;
+    p.impulse_n_s += r.force.force_on_a_n * step_s;
+    p.shear_work_j += ft * r.slip_speed_m_s * step_s;  // Archard: W = |Ft| * sliding distance
+    p.peak_normal_force_n = std::max(p.peak_normal_force_n, r.force.normal_force_n);
+    ++p.contact_steps;
+  }
+  history_.drop_stale();
+  if (out != nullptr) *out = committed_;
+}
+
+double ContactPipeline::stable_step_s(std::string* reason) const {
+  if (shapes_.empty()) {
+    if (reason != nullptr) *reason = "no floes";
+    return std::numeric_limits<double>::infinity();
+  }
+  const auto lightest = static_cast<std::size_t>(
+      std::min_element(mass_kg_.begin(), mass_kg_.end()) - mass_kg_.begin());
+  const double m = mass_kg_[lightest];
+  const double r_min = *std::min_element(radius_m_.begin(), radius_m_.end());
+  // Hertz stiffness grows with depth: evaluate it at 1 % of the smallest floe radius.
+  const double d_ref = 0.01 * r_min;
+  auto damping = [](const ContactLaw& law) {
+    const auto* vep = std::get_if<ViscoelasticPlasticLaw>(&law);
+    return vep != nullptr ? vep->params.normal_damping_n_s_m : 0.0;
+  };
+  const double k_ii = max_normal_stiffness_n_m(settings_.ice_ice, 0.5 * r_min, d_ref);
+  double dt = stable_time_step_s(k_ii, m, damping(settings_.ice_ice), settings_.stable_step);
+  std::ostringstream why;
+  why << "ice-ice contact (" << law_name(settings_.ice_ice) << ", stiffness " << k_ii
+      << " N/m) on the lightest floe (" << m << " kg, floe " << lightest << ")";
+  if (!hulls_.empty()) {
+    // Against the immovable hull the effective mass is the floe's own (not half of it).
+    const double k_ih = max_normal_stiffness_n_m(settings_.ice_hull, r_min, d_ref);
+    const double dt_h = settings_.stable_step.safety_factor *
+                        critical_time_step_s(k_ih, m, damping(settings_.ice_hull));
+    if (dt_h < dt) {
+      dt = dt_h;
+      why.str("");
+      why << "ice-hull contact (" << law_name(settings_.ice_hull) << ", stiffness " << k_ih
+          << " N/m) on the lightest floe (" << m << " kg, floe " << lightest << ")";
+    }
+  }
+  why << ", safety factor " << settings_.stable_step.safety_factor;
+  if (reason != nullptr) *reason = why.str();
+  return dt;
+}
+
+}  // namespace icesim::ice

@@ -1,0 +1,180 @@
+#pragma once
+// The ice field's contact pipeline: floes (convex polyhedra, structure-of-arrays states) against
+// each other and against rigid hulls (triangle meshes). One evaluation poses the bodies, finds
+// candidate pairs (uniform-grid broadphase over the floes' bounding spheres; hull bounding sphere,
+// then the hull's triangle grid), runs the common plane on each pair (warm-started from the
+// committed normal), applies the pair's contact law with its committed history, and sums forces
+// per floe and per hull in a fixed order (the result does not depend on the thread count).
+//
+// Protocol inside a Runge-Kutta integrator (docs/contact.md, "The pipeline"):
+//   evaluate()  at every trial stage, with dt_since_commit_s = t - t_step_start; never writes the
+//               history, so it can be called any number of times per step;
+//   commit()    once per accepted step, at the accepted state, with the step length: commits the
+//               laws' histories and normals, drops pairs that separated, accumulates the panel
+//               loads; it can also return the forces at that state (one-pass integrators).
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <span>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/convex_polyhedron.hpp"
+#include "core/triangle_mesh.hpp"
+#include "core/types.hpp"
+#include "ice/broadphase.hpp"
+#include "ice/common_plane.hpp"
+#include "ice/contact_history.hpp"
+#include "ice/contact_settings.hpp"
+#include "ice/hull_contact_model.hpp"
+
+namespace icesim::ice {
+
+// Floe states, global frame: centre-of-mass position (m), orientation quaternion body -> global,
+// velocity of the centre of mass (m/s), angular velocity (rad/s). All spans have the floe count.
+struct FloeSoA {
+  std::span<const double> x, y, z, qw, qx, qy, qz, vx, vy, vz, wx, wy, wz;
+  std::size_t size() const { return x.size(); }
+  core::Pose pose(std::size_t i) const {
+    // Normalised: integrated quaternions drift slightly off unit length.
+    return core::Pose{core::Vec3(x[i], y[i], z[i]),
+                      core::Quat(qw[i], qx[i], qy[i], qz[i]).normalized()};
+  }
+  core::Twist twist(std::size_t i) const {
+    return core::Twist{core::Vec3(vx[i], vy[i], vz[i]), core::Vec3(wx[i], wy[i], wz[i])};
+  }
+};
+
+// Contact loads at one state. Per floe: force (N) and torque about the floe's centre of mass
+// (N m), global frame. Per hull: wrench in the global frame, moment about the hull's
+// pose.position.
+struct ContactOutput {
+  std::vector<double> fx, fy, fz, tx, ty, tz;
+  std::vector<core::Wrench> hull_wrench;
+  std::size_t floe_floe_contacts = 0;  // pairs in contact
+  std::size_t floe_hull_contacts = 0;  // (floe, panel) pairs in contact
+  std::size_t plastic_contacts = 0;    // contacts whose normal force is capped by s_c A_c
+  std::size_t sliding_contacts = 0;
+};
+
+// Wall-clock split of the pipeline (seconds, summed over calls) for profiling.
+struct ContactTimers {
+  double pose_s = 0.0, broadphase_s = 0.0, narrowphase_s = 0.0, hull_s = 0.0, reduce_s = 0.0;
+  std::uint64_t calls = 0, candidate_pairs = 0;
+};
+
+class ContactPipeline {
+ public:
+  // Floe shapes in the body frame with the origin at the centre of mass; masses (kg) and inertia
+  // tensors about the centre of mass (kg m^2, body frame). Throws core::InputError for
+  // inconsistent sizes, non-positive masses or invalid settings.
+  ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes, std::vector<double> floe_mass_kg,
+                  std::vector<core::Mat3> floe_inertia_kg_m2, ContactSettings settings,
+                  int threads = 1);
+  ~ContactPipeline();
+  ContactPipeline(const ContactPipeline&) = delete;
+  ContactPipeline& operator=(const ContactPipeline&) = delete;
+
+  // A hull as a body-frame triangle mesh (normals into the water); returns its index. The hull is
+  // kinematic for the pipeline (infinitely heavy): its pose and twist are inputs.
+  std::size_t add_hull(core::TriangleMesh hull_body_frame_mesh);
+
+  std::size_t floe_count() const { return shapes_.size(); }
+  std::size_t hull_count() const { return hulls_.size(); }
+  int threads() const { return threads_; }
+
+  // Loads at a trial state; dt_since_commit_s is the time since the last committed state (0 at
+  // the first stage of a step). Reuses the pipeline's workspaces (hence not const), never the
+  // history. No allocation after warm-up unless the pair count grows.
+  void evaluate(const FloeSoA& floes, std::span<const core::Pose> hull_poses,
+                std::span<const core::Twist> hull_twists, double dt_since_commit_s,
+                ContactOutput& out);
+
+  // Once per accepted step, at the accepted state; step_s is the step just taken (the time since
+  // the previous commit). Writes the loads at that state to `out` when given.
+  void commit(const FloeSoA& floes, std::span<const core::Pose> hull_poses,
+              std::span<const core::Twist> hull_twists, double step_s,
+              ContactOutput* out = nullptr);
+
+  // Loads of the last commit (the accepted state's).
+  const ContactOutput& committed_output() const { return committed_; }
+  const std::vector<PanelLoads>& panel_loads(std::size_t hull) const {
+    return hulls_[hull].panel_loads();
+  }
+  const HullContactModel& hull(std::size_t h) const { return hulls_[h]; }
+  const ContactHistory& history() const { return history_; }
+
+  // Largest stable explicit step (s) from the stiffest law and the lightest floe (against an equal
+  // floe for ice-ice, against the immovable hull for ice-hull), times the safety factor; `reason`
+  // receives the explanation.
+  double stable_step_s(std::string* reason) const;
+
+  // The floe's shape posed at state i (as the pipeline poses it) and the cold-start common plane
+  // of floes i and j there (tests and diagnostics).
+  void pose_floe(const FloeSoA& floes, std::size_t i, core::PosedPolyhedron& out) const;
+  CommonPlaneResult probe_pair(const FloeSoA& floes, std::size_t i, std::size_t j) const;
+
+  const ContactTimers& timers() const { return timers_; }
+  void reset_timers() { timers_ = {}; }
+
+ private:
+  // One resolved contact, to be reduced in order and optionally committed.
+  struct PairResult {
+    std::uint32_t a = 0, b = 0;  // floe ids (floe-floe) or hull id, floe id (hull: a = hull)
+    std::uint32_t panel = kNoPanel;
+    bool in_contact = false;
+    core::Vec3 point = core::Vec3::Zero();
+    core::Vec3 normal = core::Vec3::Zero();  // A -> B
+    ContactForce force;                      // on A
+    double slip_speed_m_s = 0.0;
+  };
+  struct Worker {
+    core::PosedPolyhedron posed_a, posed_b;
+    std::vector<std::uint32_t> triangles, stamp;
+    std::uint32_t stamp_value = 0;
+    std::vector<PairResult> hull_results;  // this worker's hull contacts, floe order
+  };
+
+  void run(const FloeSoA& floes, std::span<const core::Pose> hull_poses,
+           std::span<const core::Twist> hull_twists, double dt_s, ContactOutput& out);
+  void narrow_range(const FloeSoA& floes, double dt_s, std::size_t begin, std::size_t end,
+                    Worker& w);
+  void hull_range(const FloeSoA& floes, std::size_t hull, const core::Pose& pose,
+                  const core::Twist& twist, double dt_s, std::size_t begin, std::size_t end,
+                  Worker& w);
+  void parallel(std::size_t n, const std::function<void(std::size_t, std::size_t, Worker&)>& f);
+  void worker_loop(std::size_t id);
+
+  std::vector<core::ConvexPolyhedron> shapes_;
+  std::vector<double> mass_kg_;
+  std::vector<core::Mat3> inertia_;
+  std::vector<double> radius_m_;  // bounding radius about the centre of mass
+  ContactSettings settings_;
+  std::vector<HullContactModel> hulls_;
+  ContactHistory history_;
+  DefaultBroadphase broadphase_;
+  std::vector<double> sx_, sy_, sz_, sr_;  // sphere SoA
+  std::vector<CandidatePair> pairs_;
+  std::vector<PairResult> results_;
+  std::vector<std::uint32_t> hull_candidates_;
+  std::vector<PairResult> hull_results_;  // all hull contacts of the last run, in order
+  std::vector<std::uint32_t> hull_of_result_;
+  ContactOutput committed_;
+  ContactTimers timers_;
+
+  // A small persistent thread pool: jobs are contiguous index ranges, one per worker.
+  int threads_ = 1;
+  std::vector<Worker> workers_;
+  std::vector<std::thread> pool_;
+  std::mutex mutex_;
+  std::condition_variable cv_, done_cv_;
+  const std::function<void(std::size_t, std::size_t, Worker&)>* job_ = nullptr;
+  std::size_t job_n_ = 0;
+  std::uint64_t generation_ = 0;
+  std::size_t pending_ = 0;
+  bool stop_ = false;
+};
+
+}  // namespace icesim::ice
