@@ -1,0 +1,243 @@
+// The contact pipeline's protocol and bookkeeping: thread-count independence, evaluate() leaving
+// the history alone, commit() creating and dropping pairs, the stable step, the settings reader,
+// and the hull's triangle grid against a brute-force search.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "contact_test_bodies.hpp"
+#include "core/errors.hpp"
+#include "ice/contact_pipeline.hpp"
+#include "ice/hull_contact_model.hpp"
+#include "random_shapes.hpp"
+
+namespace icesim {
+namespace {
+
+using core::Vec3;
+
+struct Field {
+  std::vector<core::ConvexPolyhedron> shapes;
+  std::vector<double> mass;
+  std::vector<core::Mat3> inertia;
+  std::vector<double> x, y, z, qw, qx, qy, qz, vx, vy, vz, wx, wy, wz;
+  ice::FloeSoA soa() const { return {x, y, z, qw, qx, qy, qz, vx, vy, vz, wx, wy, wz}; }
+};
+
+// n random prisms on a jittered grid of 2.5 m pitch (radii up to ~2 m): many overlapping pairs.
+Field random_field(int side, std::uint64_t seed) {
+  testing::Rng rng(seed);
+  Field f;
+  for (int i = 0; i < side; ++i)
+    for (int j = 0; j < side; ++j) {
+      f.shapes.push_back(testing::random_prism(rng));
+      f.mass.push_back(rng.uniform(500, 2000));
+      f.inertia.push_back(core::Mat3::Identity() * 1000.0);
+      f.x.push_back(2.5 * i + rng.uniform(-0.3, 0.3));
+      f.y.push_back(2.5 * j + rng.uniform(-0.3, 0.3));
+      f.z.push_back(rng.uniform(-0.1, 0.1));
+      const core::Quat q(Eigen::AngleAxisd(rng.uniform(0, 6.3), Vec3::UnitZ()));
+      f.qw.push_back(q.w());
+      f.qx.push_back(q.x());
+      f.qy.push_back(q.y());
+      f.qz.push_back(q.z());
+      f.vx.push_back(rng.uniform(-1, 1));
+      f.vy.push_back(rng.uniform(-1, 1));
+      f.vz.push_back(rng.uniform(-0.1, 0.1));
+      f.wx.push_back(0.0);
+      f.wy.push_back(0.0);
+      f.wz.push_back(rng.uniform(-0.2, 0.2));
+    }
+  return f;
+}
+
+ice::ContactSettings default_settings() {
+  ice::ContactSettings s;
+  return s;
+}
+
+TEST(ContactPipeline, ResultsDoNotDependOnTheThreadCount) {
+  const Field f = random_field(24, 7);  // 576 floes, well above the parallel threshold
+  ice::ContactOutput o1, o3;
+  std::vector<core::Pose> hp(1);
+  hp[0].position = Vec3(30, 30, 0);
+  const std::vector<core::Twist> ht{core::Twist{Vec3(1, 0, 0), Vec3::Zero()}};
+  ice::ContactPipeline p1(f.shapes, f.mass, f.inertia, default_settings(), 1);
+  ice::ContactPipeline p3(f.shapes, f.mass, f.inertia, default_settings(), 3);
+  // A tetrahedral hull (normals outward) in the middle of the field.
+  const core::TriangleMesh hull({{-8, -3, -2}, {8, -3, -2}, {0, 5, -2}, {0, 0, 3}},
+                                {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}});
+  p1.add_hull(hull);
+  p3.add_hull(hull);
+  for (int step = 0; step < 3; ++step) {
+    p1.evaluate(f.soa(), hp, ht, 1e-3, o1);
+    p3.evaluate(f.soa(), hp, ht, 1e-3, o3);
+    p1.commit(f.soa(), hp, ht, 1e-3);
+    p3.commit(f.soa(), hp, ht, 1e-3);
+  }
+  ASSERT_GT(o1.floe_floe_contacts, 200u);
+  ASSERT_GT(o1.floe_hull_contacts, 0u);
+  EXPECT_EQ(o1.floe_floe_contacts, o3.floe_floe_contacts);
+  EXPECT_EQ(o1.floe_hull_contacts, o3.floe_hull_contacts);
+  for (std::size_t i = 0; i < f.x.size(); ++i) {  // bit for bit
+    ASSERT_EQ(o1.fx[i], o3.fx[i]) << i;
+    ASSERT_EQ(o1.fy[i], o3.fy[i]) << i;
+    ASSERT_EQ(o1.fz[i], o3.fz[i]) << i;
+    ASSERT_EQ(o1.tz[i], o3.tz[i]) << i;
+  }
+  EXPECT_EQ(o1.hull_wrench[0].force, o3.hull_wrench[0].force);
+  EXPECT_EQ(p1.history().size(), p3.history().size());
+}
+
+TEST(ContactPipeline, EvaluateLeavesHistoryAloneAndCommitTracksPairs) {
+  const Field f = random_field(6, 3);
+  ice::ContactPipeline p(f.shapes, f.mass, f.inertia, default_settings());
+  ice::ContactOutput a, b;
+  p.evaluate(f.soa(), {}, {}, 0.0, a);
+  EXPECT_EQ(p.history().size(), 0u);
+  p.evaluate(f.soa(), {}, {}, 1e-3, b);
+  EXPECT_EQ(p.history().size(), 0u);
+  ASSERT_GT(a.floe_floe_contacts, 5u);
+  p.commit(f.soa(), {}, {}, 1e-3);
+  EXPECT_EQ(p.history().size(), a.floe_floe_contacts);
+  // Repeated trial evaluations give identical answers (the history did not move).
+  p.evaluate(f.soa(), {}, {}, 5e-4, a);
+  p.evaluate(f.soa(), {}, {}, 5e-4, b);
+  for (std::size_t i = 0; i < f.x.size(); ++i) ASSERT_EQ(a.fx[i], b.fx[i]);
+  // Move every floe far apart: the next commit drops all pairs.
+  Field apart = f;
+  for (std::size_t i = 0; i < apart.x.size(); ++i) apart.x[i] = 100.0 * static_cast<double>(i);
+  p.commit(apart.soa(), {}, {}, 1e-3);
+  EXPECT_EQ(p.history().size(), 0u);
+  EXPECT_EQ(p.committed_output().floe_floe_contacts, 0u);
+}
+
+TEST(ContactPipeline, TangentialHistoryIsCommittedAndWarmStartsTheSpring) {
+  // A floe sliding slowly on a horizontal panel under a fixed overlap: the tangential force grows
+  // by k_ts v dt per committed step until the Coulomb cap (Hopkins' incremental spring).
+  ice::ViscoelasticPlasticParams vp;
+  vp.normal_damping_n_s_m = 0.0;
+  vp.tangential_stiffness_n_m = 1e6;
+  vp.friction = 0.5;
+  ice::ContactSettings s;
+  s.ice_hull = ice::ViscoelasticPlasticLaw{vp};
+  const double m = 1800;
+  ice::ContactPipeline p({testing::box_shape(2, 2, 0.5)}, {m}, {core::Mat3::Identity() * 600.0}, s);
+  p.add_hull(core::TriangleMesh({{-50, -50, 0}, {100, -50, 0}, {-50, 100, 0}}, {{0, 1, 2}}));
+  const std::vector<core::Pose> hp(1);
+  const std::vector<core::Twist> ht(1);
+  const double d = 1e-3, v = 0.01, dt = 1e-3;
+  std::vector<double> x{0}, y{0}, z{0.25 - d}, qw{1}, zero{0}, vx{v};
+  const ice::FloeSoA f{x, y, z, qw, zero, zero, zero, vx, zero, zero, zero, zero, zero};
+  ice::ContactOutput o;
+  const double fn = vp.normal_stiffness_n_m * d;
+  for (int k = 1; k <= 20; ++k) {
+    p.commit(f, hp, ht, dt, &o);
+    const double expected = std::min(vp.tangential_stiffness_n_m * v * dt * k, 0.5 * fn);
+    EXPECT_NEAR(-o.fx[0], expected, 1e-9 * fn) << "step " << k;
+    // A trial stage half a step on sees the committed spring plus half an increment.
+    p.evaluate(f, hp, ht, 0.5 * dt, o);
+    const double trial = std::min(vp.tangential_stiffness_n_m * v * dt * (k + 0.5), 0.5 * fn);
+    EXPECT_NEAR(-o.fx[0], trial, 1e-9 * fn) << "step " << k;
+  }
+}
+
+TEST(ContactPipeline, StableStepFollowsTheLightestFloeAndTheHull) {
+  const Field f = random_field(3, 5);
+  ice::ContactSettings s;
+  ice::ViscoelasticPlasticParams stiff;
+  stiff.normal_stiffness_n_m = 1e8;  // a hull law 10x stiffer than the ice-ice default
+  s.ice_hull = ice::ViscoelasticPlasticLaw{stiff};
+  ice::ContactPipeline p(f.shapes, f.mass, f.inertia, s);
+  const double m = *std::min_element(f.mass.begin(), f.mass.end());
+  std::string why;
+  const double c = 1e5;
+  // Belytschko, Liu & Moran (2000) sec. 6.2, safety factor 0.2.
+  auto crit = [&](double k, double me) {
+    const double w = std::sqrt(k / me), z = c / (2 * std::sqrt(k * me));
+    return 0.2 * 2.0 / w * (std::sqrt(1 + z * z) - z);
+  };
+  // Ice-ice: the lightest floe against an equal one, m_eff = m / 2.
+  EXPECT_NEAR(p.stable_step_s(&why), crit(1e7, m / 2), 1e-15);
+  EXPECT_NE(why.find("ice-ice"), std::string::npos) << why;
+  p.add_hull(core::TriangleMesh({{-50, -50, 0}, {100, -50, 0}, {-50, 100, 0}}, {{0, 1, 2}}));
+  // Against the immovable hull m_eff = m, but the stiffer law wins here.
+  ASSERT_LT(crit(1e8, m), crit(1e7, m / 2));
+  EXPECT_NEAR(p.stable_step_s(&why), crit(1e8, m), 1e-15);
+  EXPECT_NE(why.find("ice-hull"), std::string::npos) << why;
+}
+
+core::ParamReader reader_of(const std::string& text) {
+  auto src = std::make_shared<core::ParamSource>();
+  src->file_name = "scenario.yaml";
+  return core::ParamReader(YAML::Load(text), src, YAML::Node(YAML::NodeType::Map));
+}
+
+TEST(ContactSettings, ReadsPerPairLawsAndNamesBadKeys) {
+  const core::ParamReader r = reader_of(
+      "contact:\n"
+      "  ice_ice: {law: hertz_mindlin, youngs_modulus: [2e9, 3e9], poisson_ratio: 0.33,\n"
+      "            restitution: 0.2, friction: 0.1}\n"
+      "  ice_hull: {law: viscoelastic_plastic, normal_stiffness: 2e7, friction: 0.131}\n"
+      "  safety_factor: 0.1\n");
+  const ice::ContactSettings s = ice::read_contact_settings(r.child("contact"));
+  ASSERT_EQ(ice::law_name(s.ice_ice), "hertz_mindlin");
+  const auto& hm = std::get<ice::HertzMindlinLaw>(s.ice_ice).params;
+  EXPECT_EQ(hm.youngs_modulus_a_pa, 2e9);
+  EXPECT_EQ(hm.youngs_modulus_b_pa, 3e9);
+  EXPECT_EQ(hm.poisson_ratio_b, 0.33);
+  EXPECT_EQ(hm.restitution, 0.2);
+  const auto& vp = std::get<ice::ViscoelasticPlasticLaw>(s.ice_hull).params;
+  EXPECT_EQ(vp.normal_stiffness_n_m, 2e7);
+  EXPECT_EQ(vp.friction, 0.131);
+  EXPECT_EQ(vp.normal_damping_n_s_m, 1e5);  // default
+  EXPECT_EQ(s.stable_step.safety_factor, 0.1);
+
+  const core::ParamReader bad = reader_of("contact:\n  ice_hull: {normal_stiffness: -1}\n");
+  try {
+    ice::read_contact_settings(bad.child("contact"));
+    FAIL() << "expected InputError";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("contact.ice_hull.normal_stiffness"), std::string::npos)
+        << e.what();
+  }
+  const core::ParamReader bad_law = reader_of("contact:\n  ice_ice: {law: elastic}\n");
+  EXPECT_THROW(ice::read_contact_settings(bad_law.child("contact")), core::InputError);
+}
+
+TEST(HullContactModel, TriangleGridFindsExactlyTheOverlappingTriangles) {
+  // A random triangle soup of 2000 triangles in a 40 m box against random query boxes.
+  testing::Rng rng(11);
+  std::vector<Vec3> v;
+  std::vector<core::TriangleMesh::Triangle> t;
+  for (std::uint32_t k = 0; k < 2000; ++k) {
+    const Vec3 c(rng.uniform(-20, 20), rng.uniform(-20, 20), rng.uniform(-5, 5));
+    for (int j = 0; j < 3; ++j)
+      v.push_back(c + Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)));
+    t.push_back({3 * k, 3 * k + 1, 3 * k + 2});
+  }
+  const core::TriangleMesh mesh(v, t);
+  const ice::HullContactModel hull(mesh);
+  std::vector<std::uint32_t> out, stamp(mesh.triangle_count(), 0);
+  std::uint32_t sv = 0;
+  for (int q = 0; q < 200; ++q) {
+    const Vec3 c(rng.uniform(-25, 25), rng.uniform(-25, 25), rng.uniform(-7, 7));
+    const Vec3 r = Vec3::Constant(rng.uniform(0.1, 4));
+    out.clear();
+    hull.query(c - r, c + r, out, stamp, ++sv);
+    std::vector<std::uint32_t> brute;
+    for (std::uint32_t k = 0; k < mesh.triangle_count(); ++k) {
+      Vec3 lo = v[3 * k], hi = v[3 * k];
+      for (int j = 1; j < 3; ++j) {
+        lo = lo.cwiseMin(v[3 * k + j]);
+        hi = hi.cwiseMax(v[3 * k + j]);
+      }
+      if ((lo.array() <= (c + r).array()).all() && (hi.array() >= (c - r).array()).all())
+        brute.push_back(k);
+    }
+    ASSERT_EQ(out, brute) << "query " << q;
+  }
+}
+
+}  // namespace
+}  // namespace icesim
