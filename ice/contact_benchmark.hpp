@@ -17,9 +17,10 @@ struct ContactBenchmarkResult {
   int threads = 1;
   double step_s = 0.0;            // integration step used (the pipeline's stable step, <= 10 ms)
   double wall_s = 0.0;            // timed steps only (field generation and warm-up excluded)
+  double cpu_s = 0.0;             // process CPU time of the timed steps (all threads)
   double floe_steps_per_s = 0.0;  // floes * steps / wall_s
-  double floe_steps_per_core_s = 0.0;  // floe_steps_per_s / threads
-  double ns_per_floe_step = 0.0;       // wall per floe-step, per core
+  double floe_steps_per_core_s = 0.0;  // floes * steps / cpu_s (per core-second)
+  double ns_per_floe_step = 0.0;       // CPU time per floe-step
   // Split of wall time (s): pipeline phases and the integrator.
   double pose_s = 0.0, broadphase_s = 0.0, narrowphase_s = 0.0, hull_s = 0.0, reduce_s = 0.0,
          commit_s = 0.0, integration_s = 0.0;
