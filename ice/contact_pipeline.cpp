@@ -33,7 +33,8 @@ ContactPipeline::ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes
       mass_kg_(std::move(floe_mass_kg)),
       inertia_(std::move(floe_inertia_kg_m2)),
       settings_(std::move(settings)),
-      history_(std::max<std::size_t>(1024, 4 * shapes_.size())),
+      // Small at first so that lookups stay in cache; it grows with the contacts, not the floes.
+      history_(1024),
       threads_(std::max(1, threads)) {
   const std::size_t n = shapes_.size();
   if (mass_kg_.size() != n || inertia_.size() != n) {
@@ -147,13 +148,9 @@ void ContactPipeline::narrow_range(const FloeSoA& floes, double dt_s, std::size_
   std::uint32_t posed_i = std::numeric_limits<std::uint32_t>::max();
   core::Pose pose_a, pose_b;
   core::Twist twist_a, twist_b;
+  w.pair_results.clear();
   for (std::size_t k = begin; k < end; ++k) {
     const CandidatePair& p = pairs_[k];
-    PairResult& r = results_[k];
-    r.a = p.i;
-    r.b = p.j;
-    r.panel = kNoPanel;
-    r.in_contact = false;
     if (p.i != posed_i) {  // pairs are sorted by i: each A is posed once per run
       posed_i = p.i;
       pose_a = floes.pose(p.i);
@@ -171,6 +168,10 @@ void ContactPipeline::narrow_range(const FloeSoA& floes, double dt_s, std::size_
     const BodyState b{&pose_b, &twist_b, mass_kg_[p.j], radius_m_[p.j]};
     const ContactKinematics kin = contact_kinematics(cp, a, b, dt_s);
     const ContactHistoryState h = rec != nullptr ? rec->law : ContactHistoryState{};
+    PairResult& r = w.pair_results.emplace_back();
+    r.a = p.i;
+    r.b = p.j;
+    r.panel = kNoPanel;
     r.force = evaluate_contact(settings_.ice_ice, kin, h);
     r.in_contact = true;
     r.point = cp.point;
@@ -260,9 +261,16 @@ void ContactPipeline::run(const FloeSoA& floes, std::span<const core::Pose> hull
   timers_.broadphase_s += seconds_since(t0);
 
   t0 = Clock::now();
-  if (results_.size() < pairs_.size()) results_.resize(pairs_.size());
   parallel(pairs_.size(),
            [&](std::size_t b, std::size_t e, Worker& w) { narrow_range(floes, dt_s, b, e, w); });
+  // Only contacts are kept; workers hold contiguous pair ranges, so concatenating their lists in
+  // worker order keeps the (i, j) order.
+  results_.clear();
+  const std::size_t pair_workers =
+      threads_ == 1 || pairs_.size() < kMinParallelItems ? 1 : static_cast<std::size_t>(threads_);
+  for (std::size_t wi = 0; wi < pair_workers; ++wi)
+    results_.insert(results_.end(), workers_[wi].pair_results.begin(),
+                    workers_[wi].pair_results.end());
   timers_.narrowphase_s += seconds_since(t0);
 
   t0 = Clock::now();
@@ -306,9 +314,7 @@ void ContactPipeline::run(const FloeSoA& floes, std::span<const core::Pose> hull
     out.ty[i] += m.y();
     out.tz[i] += m.z();
   };
-  for (std::size_t k = 0; k < pairs_.size(); ++k) {
-    const PairResult& r = results_[k];
-    if (!r.in_contact) continue;
+  for (const PairResult& r : results_) {
     ++out.floe_floe_contacts;
     out.plastic_contacts += r.force.plastic ? 1 : 0;
     out.sliding_contacts += r.force.sliding ? 1 : 0;
@@ -339,9 +345,7 @@ void ContactPipeline::commit(const FloeSoA& floes, std::span<const core::Pose> h
                              ContactOutput* out) {
   run(floes, hull_poses, hull_twists, step_s, committed_);
   history_.begin_step();
-  for (std::size_t k = 0; k < pairs_.size(); ++k) {
-    const PairResult& r = results_[k];
-    if (!r.in_contact) continue;
+  for (const PairResult& r : results_) {
     ContactRecord& rec = history_.find_or_insert(make_pair_key(r.a, r.b));  // a < b: low = a
     commit_history(rec.law, r.force);
     rec.normal = r.normal;

@@ -134,6 +134,7 @@ class ContactPipeline {
     core::PosedPolyhedron posed_a, posed_b;
     std::vector<std::uint32_t> triangles, stamp;
     std::uint32_t stamp_value = 0;
+    std::vector<PairResult> pair_results;  // this worker's floe-floe contacts, pair order
     std::vector<PairResult> hull_results;  // this worker's hull contacts, floe order
   };
 
@@ -157,7 +158,7 @@ class ContactPipeline {
   DefaultBroadphase broadphase_;
   std::vector<double> sx_, sy_, sz_, sr_;  // sphere SoA
   std::vector<CandidatePair> pairs_;
-  std::vector<PairResult> results_;
+  std::vector<PairResult> results_;  // floe-floe contacts of the last run, in (i, j) order
   std::vector<std::uint32_t> hull_candidates_;
   std::vector<PairResult> hull_results_;  // all hull contacts of the last run, in order
   std::vector<std::uint32_t> hull_of_result_;
