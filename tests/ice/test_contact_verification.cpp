@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "contact_test_bodies.hpp"
@@ -124,6 +125,7 @@ TEST(ContactVerification, HeadOnCollisionRestitutionAndMomentum) {
   // The damping force jumps to c v at first touch; a fixed step misplaces that onset by up to one
   // step, an impulse error of at most c v dt = 0.8 N s against m* (1 + e) v = 3.8e3 N s: 2e-4.
   EXPECT_NEAR(e, expected, 1e-3) << "measured " << e << ", analytic " << expected;
+  std::printf("head-on: e = %.6f, analytic %.6f, |dp| max %.3g N s\n", e, expected, worst_momentum);
   // Equal and opposite pair forces: momentum is conserved to round-off (|p0| ~ 1.3e3 N s).
   EXPECT_LT(worst_momentum, 1e-9);
   // No spurious rotation or lateral motion.
@@ -226,6 +228,7 @@ TEST(ContactVerification, InclinedPlaneSlidesAboveTheFrictionAngleWithAnalyticAc
   // the slip force is mu m g cos a exactly; RK4 is exact for constant acceleration: only
   // round-off remains.
   EXPECT_NEAR(r.acceleration_m_s2, expected, 1e-6 * expected);
+  std::printf("incline 35 deg: a = %.9f, analytic %.9f m/s^2\n", r.acceleration_m_s2, expected);
 }
 
 TEST(ContactVerification, StackAtRestStaysAtRestFor1e5Steps) {
@@ -277,6 +280,7 @@ TEST(ContactVerification, StackAtRestStaysAtRestFor1e5Steps) {
   EXPECT_LT(max_drift, 1e-9);
   EXPECT_LT(max_angle, 1e-9);
   EXPECT_LT(max_kinetic, 1e-12);
+  std::printf("rest: drift %.3g m, kinetic %.3g J over %ld steps\n", max_drift, max_kinetic, steps);
 }
 
 TEST(ContactVerification, HullThroughFloesForceZeroBeforeContactAndPanelImpulsesSum) {
@@ -325,6 +329,9 @@ TEST(ContactVerification, HullThroughFloesForceZeroBeforeContactAndPanelImpulses
   ASSERT_GT(total_impulse.norm(), 100.0);  // the hull pushed the floes (N s)
   // Same samples, summed in a different order: round-off only.
   EXPECT_LT((panel_sum - total_impulse).norm(), 1e-10 * total_impulse.norm());
+  std::printf(
+      "hull: first contact %.4f s, impulse %.6g N s, panel-sum mismatch %.3g N s, %zu panels\n",
+      first_contact, total_impulse.norm(), (panel_sum - total_impulse).norm(), panels_hit);
   EXPECT_GE(normal_sum, total_impulse.norm() * 0.5);
   EXPECT_GT(panels_hit, 1u);
   // Resistance: the ice pushes the hull backwards.
@@ -361,6 +368,7 @@ TEST(ContactVerification, PipelineDepthsAgreeWithLibccdOnRandomPosedPairs) {
   c.epa_tolerance = 1e-12;
   c.dist_tolerance = 1e-12;
   int checked = 0;
+  double worst_depth = 0.0;
   const double k = 1e7;
   for (int trial = 0; trial < 400 && checked < 100; ++trial) {
     std::vector<core::ConvexPolyhedron> shapes{testing::random_prism(rng),
@@ -401,6 +409,7 @@ TEST(ContactVerification, PipelineDepthsAgreeWithLibccdOnRandomPosedPairs) {
     ASSERT_TRUE(cp.in_contact);
     // libccd's EPA is converged to 1e-12; both are the minimum translation distance.
     EXPECT_NEAR(cp.depth_m, depth, 1e-9) << "pair " << trial;
+    worst_depth = std::max(worst_depth, std::abs(cp.depth_m - depth));
     // evaluate() applies exactly k d to that depth (no damping, no velocity, no cap).
     ice::ContactOutput out;
     pipe.evaluate(f, {}, {}, 0.0, out);
@@ -411,6 +420,7 @@ TEST(ContactVerification, PipelineDepthsAgreeWithLibccdOnRandomPosedPairs) {
     ++checked;
   }
   EXPECT_EQ(checked, 100);
+  std::printf("libccd: worst depth difference %.3g m over %d pairs\n", worst_depth, checked);
 }
 
 }  // namespace
