@@ -1,0 +1,202 @@
+#include "hydro/floe_hydrodynamics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/errors.hpp"
+#include "hydro/wetted_surface.hpp"
+
+namespace icesim::hydro {
+
+namespace {
+
+void require_non_negative(double v, const char* key) {
+  if (!(v >= 0.0) || !std::isfinite(v))
+    throw core::InputError(std::string(key) + ": expected a non-negative number, got " +
+                           std::to_string(v));
+}
+
+core::Quat quat_at(std::span<const double> q, std::size_t i) {
+  return core::Quat(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]).normalized();
+}
+
+core::Vec3 vec_at(std::span<const double> v, std::size_t i) {
+  return {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+}
+
+}  // namespace
+
+void FloeHydroParams::validate() const {
+  require_non_negative(drag_coefficient, "drag_coefficient");
+  require_non_negative(vertical_drag_coefficient, "vertical_drag_coefficient");
+  require_non_negative(skin_friction_coefficient, "skin_friction_coefficient");
+  require_non_negative(panel_size_m, "panel_size");
+  added_mass.validate();
+}
+
+FloeHydrodynamics::FloeHydrodynamics(const core::WaterKinematics& water, FloeHydroParams params)
+    : water_(&water), p_(params) {
+  p_.validate();
+  rho_ = water.water_density();
+  g_ = water.gravity();
+  vertex_begin_.push_back(0);
+  triangle_begin_.push_back(0);
+  outline_begin_.push_back(0);
+}
+
+std::size_t FloeHydrodynamics::add_floe(const FloeHydroGeometry& g) {
+  const core::TriangleMesh mesh = refine_mesh(g.mesh, p_.panel_size_m);
+  const double area = std::abs(core::signed_area(g.outline_m));
+  if (!(area > 0.0) || !(g.mass_kg > 0.0) || !(g.thickness_m > 0.0))
+    throw core::InputError("floe: expected a positive waterplane area, mass and thickness");
+  const std::size_t i = mass_.size();
+  mass_.push_back(g.mass_kg);
+  area_.push_back(area);
+  // Archimedes for a prism: rho_w A_wp d = m (capped at the thickness for a sinking floe).
+  draught_.push_back(std::min(g.thickness_m, g.mass_kg / (rho_ * area)));
+  radius_.push_back(std::sqrt(area / M_PI));  // equivalent disc
+  added_mass_.push_back(thin_floe_added_mass(area, draught_.back(), rho_, p_.added_mass));
+
+  const std::uint32_t base = static_cast<std::uint32_t>(bx_.size());
+  for (const core::Vec3& v : mesh.vertices()) {
+    bx_.push_back(v.x());
+    by_.push_back(v.y());
+    bz_.push_back(v.z());
+  }
+  for (const auto& t : mesh.triangles()) {
+    tri_a_.push_back(base + t[0]);
+    tri_b_.push_back(base + t[1]);
+    tri_c_.push_back(base + t[2]);
+  }
+  for (const core::Vec2& o : g.outline_m) {
+    ox_.push_back(o.x());
+    oy_.push_back(o.y());
+  }
+  vertex_begin_.push_back(bx_.size());
+  triangle_begin_.push_back(tri_a_.size());
+  outline_begin_.push_back(ox_.size());
+  meshes_.push_back(mesh);
+
+  // Workspaces for the largest possible batch.
+  const std::size_t nv = bx_.size();
+  const std::size_t nq = kMaxPointsPerTriangle * tri_a_.size() + mass_.size();
+  for (auto* w : {&gx_, &gy_, &gz_, &eta_}) w->resize(nv);
+  for (auto* w :
+       {&qx_, &qy_, &qz_, &qwx_, &qwy_, &qwz_, &ku_, &kv_, &kw_, &kax_, &kay_, &kaz_, &kp_})
+    w->resize(nq);
+  qbegin_.resize(mass_.size() + 1);
+  return i;
+}
+
+void FloeHydrodynamics::compute(double t, std::span<const double> position,
+                                std::span<const double> orientation,
+                                std::span<const double> velocity,
+                                std::span<const double> angular_velocity,
+                                std::span<double> force_body, std::span<double> moment_body) const {
+  const std::size_t n = size();
+  // 1. Panel vertices to the global frame, then one elevation() call for all of them.
+  for (std::size_t f = 0; f < n; ++f) {
+    const core::Mat3 r = quat_at(orientation, f).toRotationMatrix();
+    const core::Vec3 c = vec_at(position, f);
+    for (std::size_t v = vertex_begin_[f]; v < vertex_begin_[f + 1]; ++v) {
+      const core::Vec3 g = r * core::Vec3(bx_[v], by_[v], bz_[v]) + c;
+      gx_[v] = g.x();
+      gy_[v] = g.y();
+      gz_[v] = g.z();
+    }
+  }
+  const std::size_t nv = vertex_begin_[n];
+  water_->elevation(t, std::span<const double>(gx_.data(), nv),
+                    std::span<const double>(gy_.data(), nv), std::span<double>(eta_.data(), nv));
+
+  // 2. Clip every panel at the incident surface into quadrature points.
+  const QuadratureSink sink{qx_, qy_, qz_, qwx_, qwy_, qwz_};
+  std::size_t q = 0;
+  for (std::size_t f = 0; f < n; ++f) {
+    qbegin_[f] = q;
+    for (std::size_t k = triangle_begin_[f]; k < triangle_begin_[f + 1]; ++k) {
+      const std::uint32_t a = tri_a_[k], b = tri_b_[k], c = tri_c_[k];
+      q += clip_wet_triangle(core::Vec3(gx_[a], gy_[a], gz_[a]), core::Vec3(gx_[b], gy_[b], gz_[b]),
+                             core::Vec3(gx_[c], gy_[c], gz_[c]), eta_[a] - gz_[a], eta_[b] - gz_[b],
+                             eta_[c] - gz_[c], sink, q);
+    }
+  }
+  qbegin_[n] = q;
+  // The floe centres follow the quadrature points in the same kinematics() batch.
+  for (std::size_t f = 0; f < n; ++f) {
+    qx_[q + f] = position[3 * f];
+    qy_[q + f] = position[3 * f + 1];
+    qz_[q + f] = position[3 * f + 2];
+  }
+  const std::size_t nk = q + n;
+  const auto in = [nk](const std::vector<double>& v) {
+    return std::span<const double>(v.data(), nk);
+  };
+  const auto out = [nk](std::vector<double>& v) { return std::span<double>(v.data(), nk); };
+  water_->kinematics(t, in(qx_), in(qy_), in(qz_), out(ku_), out(kv_), out(kw_), out(kax_),
+                     out(kay_), out(kaz_), out(kp_));
+
+  const double rho_g = rho_ * g_;
+  const double dyn = p_.froude_krylov ? 1.0 : 0.0;
+  for (std::size_t f = 0; f < n; ++f) {
+    const core::Quat qf = quat_at(orientation, f);
+    const core::Mat3 rt = qf.toRotationMatrix().transpose();  // global -> body
+    const core::Vec3 c = vec_at(position, f);
+    // 3. Pressure integration, F = -integral of p n dS, p = rho g (-z) + p_dyn (Froude-Krylov;
+    // REFERENCES.md sec. 3), moment about the centre of mass.
+    core::Vec3 force = core::Vec3::Zero(), moment = core::Vec3::Zero();
+    for (std::size_t k = qbegin_[f]; k < qbegin_[f + 1]; ++k) {
+      const double p = rho_g * (-qz_[k]) + dyn * kp_[k];
+      const core::Vec3 df(-p * qwx_[k], -p * qwy_[k], -p * qwz_[k]);
+      force += df;
+      moment += core::Vec3(qx_[k] - c.x(), qy_[k] - c.y(), qz_[k] - c.z()).cross(df);
+    }
+    core::Vec3 fb = rt * force;
+    core::Vec3 mb = rt * moment;
+
+    // 4. Diffraction approximation sum_j A_ij a_j with the undisturbed acceleration at the
+    // centre (REFERENCES.md sec. 3; translational terms only, A is diagonal).
+    const std::size_t cq = q + f;
+    const FloeAddedMass& am = added_mass_[f];
+    if (p_.diffraction) {
+      const core::Vec3 a_b = rt * core::Vec3(kax_[cq], kay_[cq], kaz_[cq]);
+      fb += am.translation_kg.cwiseProduct(a_b);
+    }
+
+    // 5. Morison drag with the relative velocity at the centre (REFERENCES.md sec. 3).
+    const core::Vec3 vr = rt * core::Vec3(ku_[cq], kv_[cq], kw_[cq]) - vec_at(velocity, f);
+    const double uh = std::hypot(vr.x(), vr.y());
+    if (uh > 0.0) {
+      // Width of the outline across the flow: extent along the horizontal normal to u_r.
+      const double nx = -vr.y() / uh, ny = vr.x() / uh;
+      double lo = 0.0, hi = 0.0;
+      for (std::size_t o = outline_begin_[f]; o < outline_begin_[f + 1]; ++o) {
+        const double s = nx * ox_[o] + ny * oy_[o];
+        if (o == outline_begin_[f] || s < lo) lo = s;
+        if (o == outline_begin_[f] || s > hi) hi = s;
+      }
+      const double side_area = (hi - lo) * draught_[f];
+      const double k_h =
+          0.5 * rho_ * (p_.drag_coefficient * side_area + p_.skin_friction_coefficient * area_[f]) *
+          uh;
+      fb.x() += k_h * vr.x();
+      fb.y() += k_h * vr.y();
+    }
+    fb.z() += 0.5 * rho_ * p_.vertical_drag_coefficient * area_[f] * std::abs(vr.z()) * vr.z();
+    const core::Vec3 w = vec_at(angular_velocity, f);
+    const double r5 = std::pow(radius_[f], 5);
+    const double k_rp = 0.5 * rho_ * p_.vertical_drag_coefficient * (8.0 / 15.0) * r5;
+    const double k_y = 0.5 * rho_ * p_.skin_friction_coefficient * (2.0 * M_PI / 5.0) * r5;
+    mb.x() -= k_rp * std::abs(w.x()) * w.x();
+    mb.y() -= k_rp * std::abs(w.y()) * w.y();
+    mb.z() -= k_y * std::abs(w.z()) * w.z();
+
+    for (int d = 0; d < 3; ++d) {
+      force_body[3 * f + d] = fb[d];
+      moment_body[3 * f + d] = mb[d];
+    }
+  }
+}
+
+}  // namespace icesim::hydro

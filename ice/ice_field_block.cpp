@@ -1,0 +1,184 @@
+#include "ice/ice_field_block.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "core/rigid_body_dynamics.hpp"
+#include "hydro/wetted_surface.hpp"
+
+namespace icesim::ice {
+
+namespace {
+
+std::shared_ptr<const core::WaterKinematics> require_water(
+    std::shared_ptr<const core::WaterKinematics> w) {
+  if (!w) throw core::InputError("ice_field: needs the water (an `environment` section)");
+  return w;
+}
+
+core::Quat quat_at(std::span<const double> q, std::size_t i) {
+  return core::Quat(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
+}
+
+core::Vec3 vec_at(std::span<const double> v, std::size_t i) {
+  return {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+}
+
+}  // namespace
+
+IceFieldBlock::IceFieldBlock(std::string name, const IceFieldParams& p,
+                             std::shared_ptr<const core::WaterKinematics> water)
+    : IceFieldBlock(std::move(name), make_floe_field(p), p, std::move(water)) {}
+
+IceFieldBlock::IceFieldBlock(std::string name, const FloeField& field, const IceFieldParams& p,
+                             std::shared_ptr<const core::WaterKinematics> water)
+    : core::Block(std::move(name)),
+      p_(p),
+      water_(require_water(std::move(water))),
+      hydro_(*water_, p.hydro) {
+  p_.validate();
+  if (field.size() == 0) throw core::InputError("field: expected at least one floe");
+  build(field);
+}
+
+void IceFieldBlock::build(const FloeField& field) {
+  const std::size_t n = field.size();
+  const double rho_w = water_->water_density();
+  shapes_.reserve(n);
+  core::Polygon2 outline;
+  for (std::size_t i = 0; i < n; ++i) {
+    field.outline(i, outline);
+    shapes_.emplace_back(outline, field.thickness_m(i), p_.density_kg_m3);
+    const FloeShape& s = shapes_.back();
+    hydro::FloeHydroGeometry g{s.mesh(), s.outline_m(), s.thickness_m(), s.mass_kg()};
+    hydro_.add_floe(g);
+    const hydro::FloeAddedMass& a = hydro_.added_mass(i);
+    mass_.push_back(s.mass_kg());
+    meff_x_.push_back(s.mass_kg() + a.translation_kg.x());
+    meff_y_.push_back(s.mass_kg() + a.translation_kg.y());
+    meff_z_.push_back(s.mass_kg() + a.translation_kg.z());
+    const core::Mat3 ie = s.inertia_kg_m2() + core::Mat3(a.rotation_kg_m2.asDiagonal());
+    inertia_eff_.push_back(ie);
+    inv_inertia_eff_.push_back(ie.inverse());
+    const core::Vec2& c = s.outline_centroid_m();
+    initial_position_.emplace_back(c.x(), c.y(), s.free_floating_centre_height_m(rho_w));
+  }
+  position_ = declare_state("floe_position", 3 * n, "m");
+  orientation_ = declare_state("floe_orientation", 4 * n, "1");
+  velocity_ = declare_state("floe_velocity", 3 * n, "m/s");
+  angular_velocity_ = declare_state("floe_angular_velocity", 3 * n, "rad/s");
+  count_out_ = declare_output("floe_count", core::PortType::kScalar, "1");
+  mean_speed_out_ = declare_output("mean_speed", core::PortType::kScalar, "m/s");
+  max_speed_out_ = declare_output("max_speed", core::PortType::kScalar, "m/s");
+  energy_out_ = declare_output("kinetic_energy", core::PortType::kScalar, "J");
+  for (auto* w : {&hydro_force_, &hydro_moment_, &contact_force_, &contact_moment_})
+    w->assign(3 * n, 0.0);
+}
+
+core::Vec3 IceFieldBlock::effective_mass_kg(std::size_t i) const {
+  return {meff_x_[i], meff_y_[i], meff_z_[i]};
+}
+
+void IceFieldBlock::initial_state(core::StateView x) const {
+  auto pos = x[position_], q = x[orientation_], v = x[velocity_], w = x[angular_velocity_];
+  for (std::size_t i = 0; i < floe_count(); ++i) {
+    for (int d = 0; d < 3; ++d) {
+      pos[3 * i + d] = initial_position_[i][d];
+      v[3 * i + d] = p_.drift_velocity_m_s[d];  // level floes: body = global axes
+      w[3 * i + d] = 0.0;
+    }
+    q[4 * i] = 1.0;
+    q[4 * i + 1] = q[4 * i + 2] = q[4 * i + 3] = 0.0;
+  }
+}
+
+double IceFieldBlock::kinetic_energy_j(core::ConstStateView x, std::size_t i) const {
+  const core::Vec3 v = vec_at(x[velocity_], i), w = vec_at(x[angular_velocity_], i);
+  return 0.5 * v.dot(effective_mass_kg(i).cwiseProduct(v)) + 0.5 * w.dot(inertia_eff_[i] * w);
+}
+
+double IceFieldBlock::calm_potential_energy_j(core::ConstStateView x, std::size_t i) const {
+  const core::Pose pose{vec_at(x[position_], i), quat_at(x[orientation_], i).normalized()};
+  const hydro::SubmergedMoments s = hydro::calm_water_submerged(hydro_.panel_mesh(i), pose);
+  const double g = water_->gravity();
+  // Weight m g z_G plus the buoyancy potential rho g integral of (-z) dV, whose gradient is the
+  // hydrostatic force (Archimedes; e.g. Faltinsen 1990, "Sea Loads", sec. 2.1).
+  return mass_[i] * g * pose.position.z() + water_->water_density() * g * s.depth_integral_m4;
+}
+
+void IceFieldBlock::outputs(const core::StepContext& c, core::ConstStateView x,
+                            core::OutputView y) const {
+  const std::size_t n = floe_count();
+  const auto v = x[velocity_];
+  double sum = 0.0, mx = 0.0, ke = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = vec_at(v, i).norm();
+    sum += s;
+    mx = std::max(mx, s);
+    ke += kinetic_energy_j(x, i);
+  }
+  y.set(count_out_, static_cast<double>(n));
+  y.set(mean_speed_out_, sum / static_cast<double>(n));
+  y.set(max_speed_out_, mx);
+  y.set(energy_out_, ke);
+  compute_contact_forces(c, x);
+}
+
+void IceFieldBlock::compute_contact_forces(const core::StepContext&, core::ConstStateView) const {
+  // The contact pipeline goes here (see the header); until then contact_force_ and
+  // contact_moment_ keep the zeros they were given in build().
+}
+
+void IceFieldBlock::update_hydro(const core::StepContext& c, core::ConstStateView x) const {
+  if (p_.hydro_interval_s > 0.0) {
+    // Interval of the step start (+1e-9 so that a start on a multiple of the interval is not
+    // pushed into the previous interval by rounding).
+    const long index = static_cast<long>(std::floor(c.step_start() / p_.hydro_interval_s + 1e-9));
+    if (index == hydro_interval_index_) return;
+    hydro_interval_index_ = index;
+  }
+  hydro_.compute(c.time(), x[position_], x[orientation_], x[velocity_], x[angular_velocity_],
+                 hydro_force_, hydro_moment_);
+}
+
+void IceFieldBlock::derivatives(const core::StepContext& c, core::ConstStateView x,
+                                core::StateView dx) const {
+  update_hydro(c, x);
+  const std::size_t n = floe_count();
+  const auto pos_in = x[orientation_];
+  const auto v_in = x[velocity_], w_in = x[angular_velocity_];
+  auto dp = dx[position_], dq = dx[orientation_], dv = dx[velocity_], dw = dx[angular_velocity_];
+  const double g = water_->gravity();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double qw = pos_in[4 * i], qx = pos_in[4 * i + 1], qy = pos_in[4 * i + 2],
+                 qz = pos_in[4 * i + 3];
+    const double n2 = qw * qw + qx * qx + qy * qy + qz * qz;
+    const core::Quat q = core::Quat(qw, qx, qy, qz).normalized();
+    const core::Vec3 v = vec_at(v_in, i), w = vec_at(w_in, i);
+    // Weight in the body frame.
+    const core::Vec3 weight_b = q.conjugate() * core::Vec3(0.0, 0.0, -mass_[i] * g);
+    const core::Vec3 f = vec_at(hydro_force_, i) + vec_at(contact_force_, i) + weight_b;
+    const core::Vec3 m = vec_at(hydro_moment_, i) + vec_at(contact_moment_, i);
+    const core::Vec3 mv(meff_x_[i] * v.x(), meff_y_[i] * v.y(), meff_z_[i] * v.z());
+    // Kirchhoff's equations with diagonal added mass (Newman 1977, sec. 4.13; see the header).
+    const core::Vec3 a = f - w.cross(mv);
+    const core::Vec3 alpha = inv_inertia_eff_[i] * (m - w.cross(inertia_eff_[i] * w) - v.cross(mv));
+    const core::Vec3 pdot = q * v;  // as core/rigid_body_dynamics.hpp (Fossen 2011)
+    for (int d = 0; d < 3; ++d) {
+      dp[3 * i + d] = pdot[d];
+      dw[3 * i + d] = alpha[d];
+    }
+    dv[3 * i] = a.x() / meff_x_[i];
+    dv[3 * i + 1] = a.y() / meff_y_[i];
+    dv[3 * i + 2] = a.z() / meff_z_[i];
+    // dq/dt = 1/2 q (x) [0, w] with the Baumgarte term of core/rigid_body_dynamics.hpp.
+    const double k = core::kQuaternionStabilisation * (n2 - 1.0);
+    dq[4 * i] = 0.5 * (-qx * w.x() - qy * w.y() - qz * w.z()) - k * qw;
+    dq[4 * i + 1] = 0.5 * (qw * w.x() + qy * w.z() - qz * w.y()) - k * qx;
+    dq[4 * i + 2] = 0.5 * (qw * w.y() + qz * w.x() - qx * w.z()) - k * qy;
+    dq[4 * i + 3] = 0.5 * (qw * w.z() + qx * w.y() - qy * w.x()) - k * qz;
+  }
+}
+
+}  // namespace icesim::ice

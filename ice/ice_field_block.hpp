@@ -1,0 +1,100 @@
+#pragma once
+// The ice-field block: many rigid floes in waves and current, structure-of-arrays (docs/floes.md).
+//
+// States (contiguous segments, recorded):
+//   floe_position          3N  m      centre of mass, global frame
+//   floe_orientation       4N  1      unit quaternion [w x y z], body -> global
+//   floe_velocity          3N  m/s    velocity of the centre of mass, body frame
+//   floe_angular_velocity  3N  rad/s  body frame
+// Outputs: floe_count, mean_speed (m/s), max_speed (m/s), kinetic_energy (J, with added mass).
+//
+// Equations per floe, body frame, with the added mass A diagonal (REFERENCES.md sec. 3;
+// Kirchhoff's equations for a body with an added-mass tensor: Newman 1977, "Marine
+// Hydrodynamics", sec. 4.13; Fossen 2011, "Handbook of Marine Craft Hydrodynamics", sec. 6.3):
+//   M_A dv/dt + w x (M_A v)                = F_hydro + F_weight + F_contact
+//   I_A dw/dt + w x (I_A w) + v x (M_A v)  = M_hydro + M_contact
+// with M_A = diag(m + A11, m + A22, m + A33) (the effective mass per axis) and
+// I_A = I + diag(A44, A55, A66). The Coriolis / centripetal terms follow from the effective
+// masses so that the kinetic energy 1/2 v.M_A v + 1/2 w.I_A w is what these terms conserve. With
+// A = 0 they are exactly core::rigid_body_rates.
+//
+// Hydrodynamic hold: with hydro_interval > 0 the hydrodynamic wrench is computed at the first
+// evaluation whose step starts in a new interval (index floor(step_start / interval)) and held
+// for every evaluation until the next interval, so all Runge-Kutta stages of a step see the same
+// value and the result does not depend on how often derivatives are evaluated.
+#include <memory>
+#include <vector>
+
+#include "core/block.hpp"
+#include "core/water_kinematics.hpp"
+#include "hydro/floe_hydrodynamics.hpp"
+#include "ice/floe_field.hpp"
+#include "ice/floe_shape.hpp"
+#include "ice/ice_field_params.hpp"
+
+namespace icesim::ice {
+
+class IceFieldBlock final : public core::Block {
+ public:
+  // Floes from the parameters' field (generated or read from CSV).
+  IceFieldBlock(std::string name, const IceFieldParams& p,
+                std::shared_ptr<const core::WaterKinematics> water);
+  // Floes from an explicit field (tests, tools).
+  IceFieldBlock(std::string name, const FloeField& field, const IceFieldParams& p,
+                std::shared_ptr<const core::WaterKinematics> water);
+
+  void initial_state(core::StateView x) const override;
+  void outputs(const core::StepContext& c, core::ConstStateView x,
+               core::OutputView y) const override;
+  void derivatives(const core::StepContext& c, core::ConstStateView x,
+                   core::StateView dx) const override;
+
+  std::size_t floe_count() const { return shapes_.size(); }
+  const FloeShape& shape(std::size_t i) const { return shapes_[i]; }
+  const hydro::FloeHydrodynamics& hydrodynamics() const { return hydro_; }
+  const IceFieldParams& params() const { return p_; }
+  double mass_kg(std::size_t i) const { return mass_[i]; }
+  // Effective (rigid body + added) masses and inertia per floe, body axes.
+  core::Vec3 effective_mass_kg(std::size_t i) const;
+  const core::Mat3& effective_inertia_kg_m2(std::size_t i) const { return inertia_eff_[i]; }
+  // Kinetic energy with added mass (J) and hydrostatic-gravitational potential energy (J, calm
+  // water: m g z + rho g integral of (-z) over the submerged volume) of floe i in state x.
+  double kinetic_energy_j(core::ConstStateView x, std::size_t i) const;
+  double calm_potential_energy_j(core::ConstStateView x, std::size_t i) const;
+
+  core::StateId position_id() const { return position_; }
+  core::StateId orientation_id() const { return orientation_; }
+  core::StateId velocity_id() const { return velocity_; }
+  core::StateId angular_velocity_id() const { return angular_velocity_; }
+
+ private:
+  void build(const FloeField& field);
+  // Fills the hydrodynamic wrench workspace for the state x, honouring hydro_interval.
+  void update_hydro(const core::StepContext& c, core::ConstStateView x) const;
+  // Where the contact pipeline (ice/contact_pipeline) plugs in: it will fill contact_force_ and
+  // contact_moment_ (body frame, about each floe's centre of mass) from the floe poses and
+  // velocities in x: broadphase, common-plane narrowphase and the contact law (REFERENCES.md
+  // sec. 4), plus the hull contact from an input port. Until it is wired in there is no contact
+  // and the arrays stay zero; nothing is faked here.
+  void compute_contact_forces(const core::StepContext& c, core::ConstStateView x) const;
+
+  IceFieldParams p_;
+  std::shared_ptr<const core::WaterKinematics> water_;
+  hydro::FloeHydrodynamics hydro_;
+  std::vector<FloeShape> shapes_;
+  std::vector<core::Vec3> initial_position_;
+  // Per floe (SoA where the hot loop reads them).
+  std::vector<double> mass_;
+  std::vector<double> meff_x_, meff_y_, meff_z_;
+  std::vector<core::Mat3> inertia_eff_, inv_inertia_eff_;
+
+  core::StateId position_, orientation_, velocity_, angular_velocity_;
+  core::OutputId count_out_, mean_speed_out_, max_speed_out_, energy_out_;
+
+  // Workspaces (3N each), filled by outputs()/derivatives(), never reallocated.
+  mutable std::vector<double> hydro_force_, hydro_moment_;
+  mutable std::vector<double> contact_force_, contact_moment_;
+  mutable long hydro_interval_index_ = -1;  // interval of the held hydro wrench (-1: none)
+};
+
+}  // namespace icesim::ice

@@ -1,0 +1,37 @@
+#pragma once
+// Parameters of the ice-field block (`type: ice_field`, every key in docs/floes.md): where the
+// floes come from (generated inline or read from CSV), the ice density, the floe hydrodynamics
+// options, the hold interval of the hydrodynamic forces and the initial drift.
+#include <string>
+
+#include "core/block_registry.hpp"
+#include "core/param_reader.hpp"
+#include "core/polygon.hpp"
+#include "core/types.hpp"
+#include "hydro/floe_hydrodynamics.hpp"
+#include "ice/floe_field.hpp"
+#include "ice/floe_field_generator.hpp"
+
+namespace icesim::ice {
+
+enum class FloeFieldSource { kGenerate, kFile };
+
+struct IceFieldParams {
+  FloeFieldSource source = FloeFieldSource::kGenerate;
+  FloeFieldParams generate;                            // field.generate.*
+  core::Vec2 offset_m = core::Vec2::Zero();            // field.generate.offset: shifts the field
+  std::string file;                                    // field.file (resolved against the scenario)
+  double density_kg_m3 = 900.0;                        // density
+  hydro::FloeHydroParams hydro;                        // drag, added mass, panel size, ...
+  double hydro_interval_s = 0.0;                       // hydro_interval: 0 = every evaluation
+  core::Vec3 drift_velocity_m_s = core::Vec3::Zero();  // drift_velocity: initial, global frame
+
+  void validate() const;  // throws core::InputError naming the key
+  // Reads the block's mapping; the generator's seed defaults to the run seed.
+  static IceFieldParams read(const core::ParamReader& r, const core::BuildContext& context);
+};
+
+// The floe outlines and thicknesses the parameters describe (generated, offset, or read).
+FloeField make_floe_field(const IceFieldParams& p);
+
+}  // namespace icesim::ice
