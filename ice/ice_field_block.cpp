@@ -61,6 +61,14 @@ void IceFieldBlock::build(const FloeField& field) {
     const core::Mat3 ie = s.inertia_kg_m2() + core::Mat3(a.rotation_kg_m2.asDiagonal());
     inertia_eff_.push_back(ie);
     inv_inertia_eff_.push_back(ie.inverse());
+    // Hydrostatic stiffness of the level prism: C33 = rho g A_wp, C44 = rho g (I_xx,wp + V (z_B -
+    // z_G)) = rho g V GM_T with z_B - z_G = d/2 - t/2 (Faltinsen 1990, ch. 2), likewise C55.
+    const core::AreaMoments am = core::area_moments(s.outline_m());
+    const double d = hydro_.draught_m(i), rho_g = rho_w * water_->gravity();
+    const double vz = am.area_m2 * d * 0.5 * (d - s.thickness_m());
+    c33_.push_back(rho_g * am.area_m2);
+    c44_.push_back(rho_g * (am.ixx_m4 + vz));
+    c55_.push_back(rho_g * (am.iyy_m4 + vz));
     const core::Vec2& c = s.outline_centroid_m();
     initial_position_.emplace_back(c.x(), c.y(), s.free_floating_centre_height_m(rho_w));
   }
@@ -74,6 +82,8 @@ void IceFieldBlock::build(const FloeField& field) {
   energy_out_ = declare_output("kinetic_energy", core::PortType::kScalar, "J");
   for (auto* w : {&hydro_force_, &hydro_moment_, &contact_force_, &contact_moment_})
     w->assign(3 * n, 0.0);
+  held_z_.assign(n, 0.0);
+  held_q_.assign(4 * n, 0.0);
 }
 
 core::Vec3 IceFieldBlock::effective_mass_kg(std::size_t i) const {
@@ -137,6 +147,9 @@ void IceFieldBlock::update_hydro(const core::StepContext& c, core::ConstStateVie
     const long index = static_cast<long>(std::floor(c.step_start() / p_.hydro_interval_s + 1e-9));
     if (index == hydro_interval_index_) return;
     hydro_interval_index_ = index;
+    const auto pos = x[position_], q = x[orientation_];
+    for (std::size_t i = 0; i < floe_count(); ++i) held_z_[i] = pos[3 * i + 2];
+    std::copy(q.begin(), q.end(), held_q_.begin());
   }
   hydro_.compute(c.time(), x[position_], x[orientation_], x[velocity_], x[angular_velocity_],
                  hydro_force_, hydro_moment_);
@@ -150,6 +163,7 @@ void IceFieldBlock::derivatives(const core::StepContext& c, core::ConstStateView
   const auto v_in = x[velocity_], w_in = x[angular_velocity_];
   auto dp = dx[position_], dq = dx[orientation_], dv = dx[velocity_], dw = dx[angular_velocity_];
   const double g = water_->gravity();
+  const bool correct = p_.hydro_interval_s > 0.0 && p_.hold_restoring_correction;
   for (std::size_t i = 0; i < n; ++i) {
     const double qw = pos_in[4 * i], qx = pos_in[4 * i + 1], qy = pos_in[4 * i + 2],
                  qz = pos_in[4 * i + 3];
@@ -158,8 +172,21 @@ void IceFieldBlock::derivatives(const core::StepContext& c, core::ConstStateView
     const core::Vec3 v = vec_at(v_in, i), w = vec_at(w_in, i);
     // Weight in the body frame.
     const core::Vec3 weight_b = q.conjugate() * core::Vec3(0.0, 0.0, -mass_[i] * g);
-    const core::Vec3 f = vec_at(hydro_force_, i) + vec_at(contact_force_, i) + weight_b;
-    const core::Vec3 m = vec_at(hydro_moment_, i) + vec_at(contact_moment_, i);
+    core::Vec3 f = vec_at(hydro_force_, i) + vec_at(contact_force_, i) + weight_b;
+    core::Vec3 m = vec_at(hydro_moment_, i) + vec_at(contact_moment_, i);
+    if (correct) {
+      // Linear hydrostatic correction of the held wrench (see the header): heave along global z,
+      // roll and pitch from the small rotation q_held^-1 q in the body frame.
+      const double dz = x[position_][3 * i + 2] - held_z_[i];
+      f += q.conjugate() * core::Vec3(0.0, 0.0, -c33_[i] * dz);
+      const core::Quat qh =
+          core::Quat(held_q_[4 * i], held_q_[4 * i + 1], held_q_[4 * i + 2], held_q_[4 * i + 3])
+              .normalized();
+      const core::Quat dq_rel = qh.conjugate() * q;
+      const double sgn = dq_rel.w() < 0.0 ? -1.0 : 1.0;
+      m.x() -= c44_[i] * 2.0 * sgn * dq_rel.x();
+      m.y() -= c55_[i] * 2.0 * sgn * dq_rel.y();
+    }
     const core::Vec3 mv(meff_x_[i] * v.x(), meff_y_[i] * v.y(), meff_z_[i] * v.z());
     // Kirchhoff's equations with diagonal added mass (Newman 1977, sec. 4.13; see the header).
     const core::Vec3 a = f - w.cross(mv);

@@ -21,7 +21,12 @@
 // Hydrodynamic hold: with hydro_interval > 0 the hydrodynamic wrench is computed at the first
 // evaluation whose step starts in a new interval (index floor(step_start / interval)) and held
 // for every evaluation until the next interval, so all Runge-Kutta stages of a step see the same
-// value and the result does not depend on how often derivatives are evaluated.
+// value and the result does not depend on how often derivatives are evaluated. A held
+// hydrostatic restoring force lags the motion, which acts as negative damping (about
+// zeta = -w_n h / 4 for a hold interval h), so by default (hydro_hold_correction) the held wrench
+// gets the linear hydrostatic correction -C (x - x_held) in heave, roll and pitch, with
+// C33 = rho g A_wp and C44 = rho g V GM_T, C55 = rho g V GM_L of the level prism (Faltinsen 1990,
+// "Sea Loads on Ships and Offshore Structures", ch. 2), evaluated at every stage.
 #include <memory>
 #include <vector>
 
@@ -87,6 +92,7 @@ class IceFieldBlock final : public core::Block {
   std::vector<double> mass_;
   std::vector<double> meff_x_, meff_y_, meff_z_;
   std::vector<core::Mat3> inertia_eff_, inv_inertia_eff_;
+  std::vector<double> c33_, c44_, c55_;  // hydrostatic stiffness of the level floe
 
   core::StateId position_, orientation_, velocity_, angular_velocity_;
   core::OutputId count_out_, mean_speed_out_, max_speed_out_, energy_out_;
@@ -94,7 +100,8 @@ class IceFieldBlock final : public core::Block {
   // Workspaces (3N each), filled by outputs()/derivatives(), never reallocated.
   mutable std::vector<double> hydro_force_, hydro_moment_;
   mutable std::vector<double> contact_force_, contact_moment_;
-  mutable long hydro_interval_index_ = -1;  // interval of the held hydro wrench (-1: none)
+  mutable long hydro_interval_index_ = -1;       // interval of the held hydro wrench (-1: none)
+  mutable std::vector<double> held_z_, held_q_;  // heave (N) and attitude (4N) when held
 };
 
 }  // namespace icesim::ice

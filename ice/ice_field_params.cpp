@@ -86,6 +86,7 @@ IceFieldParams IceFieldParams::read(const core::ParamReader& r, const core::Buil
     r.mark_default("added_mass");
   }
   p.hydro_interval_s = r.non_negative("hydro_interval", p.hydro_interval_s);
+  p.hold_restoring_correction = r.boolean("hydro_hold_correction", p.hold_restoring_correction);
   const std::vector<double> drift = r.numbers("drift_velocity", {0.0, 0.0});
   r.require(drift.size() == 2 || drift.size() == 3, "drift_velocity", "[u, v] or [u, v, w] in m/s");
   p.drift_velocity_m_s = core::Vec3(drift[0], drift[1], drift.size() == 3 ? drift[2] : 0.0);

@@ -18,12 +18,13 @@ enum class FloeFieldSource { kGenerate, kFile };
 
 struct IceFieldParams {
   FloeFieldSource source = FloeFieldSource::kGenerate;
-  FloeFieldParams generate;                            // field.generate.*
-  core::Vec2 offset_m = core::Vec2::Zero();            // field.generate.offset: shifts the field
-  std::string file;                                    // field.file (resolved against the scenario)
-  double density_kg_m3 = 900.0;                        // density
-  hydro::FloeHydroParams hydro;                        // drag, added mass, panel size, ...
-  double hydro_interval_s = 0.0;                       // hydro_interval: 0 = every evaluation
+  FloeFieldParams generate;                  // field.generate.*
+  core::Vec2 offset_m = core::Vec2::Zero();  // field.generate.offset: shifts the field
+  std::string file;                          // field.file (resolved against the scenario)
+  double density_kg_m3 = 900.0;              // density
+  hydro::FloeHydroParams hydro;              // drag, added mass, panel size, ...
+  double hydro_interval_s = 0.0;             // hydro_interval: 0 = every evaluation
+  bool hold_restoring_correction = true;     // hydro_hold_correction: linear restoring on the hold
   core::Vec3 drift_velocity_m_s = core::Vec3::Zero();  // drift_velocity: initial, global frame
 
   void validate() const;  // throws core::InputError naming the key

@@ -36,8 +36,9 @@ blocks:
     drag_coefficient: 1.0
     vertical_drag_coefficient: 1.0
     skin_friction_coefficient: 0.0055
-    panel_size: 2.0         # m
+    panel_size: 0           # m: 0 = the prism's own triangles (fast); 2 m panels resolve short waves
     added_mass: {enabled: true, free_surface_factor: 0.5}
     diffraction: true
     hydro_interval: 0       # s, 0 = every evaluation
+    hydro_hold_correction: true
     drift_velocity: [0.0, 0.0]  # m/s

@@ -311,9 +311,10 @@ TEST(IceFieldBlock, HeldHydrodynamicsAreDeterministicAndClose) {
   const auto sea = regular_wave(b, a, lambda);
   ice::IceFieldParams p = undamped(b);
   p.hydro.vertical_drag_coefficient = 1.0;
-  const auto run = [&](double interval) {
+  const auto run = [&](double interval, bool correction = true) {
     ice::IceFieldParams q = p;
     q.hydro_interval_s = interval;
+    q.hold_restoring_correction = correction;
     Sim sim(box_field(b), q, sea, 0.01);
     sim.start();
     std::vector<double> z;
@@ -329,20 +330,27 @@ TEST(IceFieldBlock, HeldHydrodynamicsAreDeterministicAndClose) {
     for (std::size_t i = 0; i < z.size(); ++i) e = std::max(e, std::abs(z[i] - ref[i]));
     return e / a;
   };
-  const std::vector<double> h02 = run(0.02), h05 = run(0.05), h10 = run(0.1);
+  const double r02 = max_error(run(0.02, false)), r05 = max_error(run(0.05, false)),
+               r10 = max_error(run(0.1, false));
+  const std::vector<double> h05 = run(0.05);
   EXPECT_EQ(h05, run(0.05));  // deterministic
-  const double e02 = max_error(h02), e05 = max_error(h05), e10 = max_error(h10);
+  const double c02 = max_error(run(0.02)), c05 = max_error(h05), c10 = max_error(run(0.1));
   std::printf(
-      "hold interval error (max |dz| / a over 10 s, dt = 0.01 s): 0.02 s: %.3g, "
-      "0.05 s: %.3g, 0.1 s: %.3g\n",
-      e02, e05, e10);
+      "hold interval error, max |dz| / a over 10 s (dt = 0.01 s, heave period 1.92 s):\n"
+      "  plain hold:           0.02 s: %.3g  0.05 s: %.3g  0.1 s: %.3g\n"
+      "  restoring correction: 0.02 s: %.3g  0.05 s: %.3g  0.1 s: %.3g\n",
+      r02, r05, r10, c02, c05, c10);
   // A zero-order hold lags the force by about half an interval h. On the hydrostatic restoring
   // force that is negative damping, zeta ~ -w_n h / 4 (w_n = 3.3 rad/s here), which makes the
   // (weakly drag-damped) free heave oscillation grow: the error grows faster than linearly in h.
-  EXPECT_GT(e02, 0.0);
-  EXPECT_LT(e02, e05);
-  EXPECT_LT(e05, e10);
-  EXPECT_LT(e02, 0.5);
+  EXPECT_GT(r02, 0.0);
+  EXPECT_LT(r02, r05);
+  EXPECT_LT(r05, r10);
+  // The linear restoring correction removes most of it; what is left is the held wave force.
+  EXPECT_GT(c02, 0.0);
+  EXPECT_LT(c02, c05);
+  EXPECT_LT(c05, 0.5 * r05);
+  EXPECT_LT(c05, 0.1);
 }
 
 TEST(IceFieldBlock, AllStagesOfAStepSeeTheSameHeldWrench) {
@@ -350,6 +358,7 @@ TEST(IceFieldBlock, AllStagesOfAStepSeeTheSameHeldWrench) {
   const auto sea = regular_wave(b, 0.05, 40.0);
   ice::IceFieldParams p = undamped(b);
   p.hydro_interval_s = 0.05;
+  p.hold_restoring_correction = false;
   const ice::IceFieldBlock block("ice", box_field(b), p, sea);
   std::vector<double> x(block.state_size()), dx0(x.size()), dx1(x.size());
   block.initial_state(core::StateView(x, block.state_segments()));
@@ -446,6 +455,18 @@ TEST(IceFieldBlock, ScenarioRunsRecordsAndReproducesFromTheSeed) {
   for (double v : a.x) EXPECT_TRUE(std::isfinite(v));
   for (const char* p : {"/floes_a.h5", "/floes_b.h5", "/floes_c.h5"})
     std::filesystem::remove(dir + p);
+}
+
+TEST(IceFieldBlock, ShippedExampleLoadsAndRuns) {
+  const core::BlockRegistry reg = registry();
+  core::Scenario sc = core::load_scenario(
+      std::string(ICESIM_SOURCE_DIR) + "/scenarios/examples/floating_floes.yaml",
+      {"simulation.duration=0.2", "simulation.output_interval=0.1"}, reg);
+  const core::RunSummary r = core::run_simulation(*sc.system, sc.settings, nullptr, nullptr);
+  EXPECT_FALSE(r.stopped_early) << r.stop_message;
+  EXPECT_NEAR(r.end_time_s, 0.2, 1e-12);
+  const auto& blk = dynamic_cast<const ice::IceFieldBlock&>(sc.system->block(0));
+  EXPECT_GT(blk.floe_count(), 3u);
 }
 
 TEST(IceFieldBlock, BadParametersNameTheKey) {
