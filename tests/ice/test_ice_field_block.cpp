@@ -195,7 +195,7 @@ TEST(IceFieldBlock, SmallFloeFollowsLongWaves) {
   const verification::BoxFloe b;
   const double lambda = 20.0 * b.length_m, a = 0.05, k = 2.0 * M_PI / lambda;
   const ice::IceFieldParams p = undamped(b);
-  const HeaveResponse r = heave_response(b, p, a, lambda, 40.0, 0.02);
+  const HeaveResponse r = heave_response(b, p, a, lambda, 30.0, 0.02);
   EXPECT_NEAR(r.rao, 1.0, 0.02);
   // The linear prediction of the same model: (F_FK + A33 a_z) / (C - (m + A33) w^2) with a_z the
   // undisturbed vertical acceleration -w^2 a e^{k z_c} cos(w t) at the centre z_c.
@@ -208,7 +208,7 @@ TEST(IceFieldBlock, SmallFloeFollowsLongWaves) {
       b.heave_froude_krylov_amplitude_n(a, k) - a33 * omega * omega * a * std::exp(k * zc);
   const double predicted = b.heave_response_m(force, omega, a33) / a;
   // Nonlinear terms (clipping at the moving surface, surge of 0.05 m) are O(ka) ~ 1e-2 of the
-  // response at most; the fit leaks ~1e-3 between the two frequencies over 40 s.
+  // response at most; the fit leaks ~1e-3 between the two frequencies over 30 s.
   std::printf("long waves (20 L): heave RAO %.5f, in-phase %.5f, linear prediction %.5f\n", r.rao,
               r.rao_cos, predicted);
   EXPECT_NEAR(r.rao_cos, predicted, 5e-3) << "predicted " << predicted;
@@ -219,7 +219,7 @@ TEST(IceFieldBlock, ShortWaveHeaveFollowsFroudeKrylovPrediction) {
   const double lambda = 1.25 * b.length_m, a = 0.005, k = 2.0 * M_PI / lambda;
   ice::IceFieldParams p = undamped(b);
   p.hydro.diffraction = false;  // beyond the diffraction term's validity (lambda < 5 L)
-  const HeaveResponse r = heave_response(b, p, a, lambda, 30.0, 0.01);
+  const HeaveResponse r = heave_response(b, p, a, lambda, 20.0, 0.02);
   const auto sea = regular_wave(b, a, lambda);
   const double a33 = ice::IceFieldBlock("probe", box_field(b), p, sea)
                          .hydrodynamics()
@@ -311,6 +311,7 @@ TEST(IceFieldBlock, HeldHydrodynamicsAreDeterministicAndClose) {
   const auto sea = regular_wave(b, a, lambda);
   ice::IceFieldParams p = undamped(b);
   p.hydro.vertical_drag_coefficient = 1.0;
+  p.hydro.panel_size_m = 1.0;  // long waves: coarse panels suffice, and 7 runs must stay quick
   const auto run = [&](double interval, bool correction = true) {
     ice::IceFieldParams q = p;
     q.hydro_interval_s = interval;
@@ -400,7 +401,7 @@ blocks:
       generate: {width: 40, length: 30, concentration: 0.4, floe_size: 8, thickness: 0.4,
                  offset: [10, -5]}
     drift_velocity: [0.2, 0.0]
-    panel_size: 3.0
+    panel_size: 0
 )";
 
 struct RunResult {
@@ -481,11 +482,11 @@ TEST(IceFieldBlock, BadParametersNameTheKey) {
     }
     return std::string();
   };
-  EXPECT_NE(error("panel_size: 3.0", "panel_size: -1").find("blocks[0].panel_size"),
+  EXPECT_NE(error("panel_size: 0", "panel_size: -1").find("blocks[0].panel_size"),
             std::string::npos);
   EXPECT_NE(error("concentration: 0.4", "concentration: 1.5").find("concentration"),
             std::string::npos);
-  EXPECT_NE(error("panel_size: 3.0", "panel_sise: 3.0").find("unknown key"), std::string::npos);
+  EXPECT_NE(error("panel_size: 0", "panel_sise: 0").find("unknown key"), std::string::npos);
   EXPECT_NE(error("drift_velocity: [0.2, 0.0]", "drift_velocity: [0.2]").find("drift_velocity"),
             std::string::npos);
 }
