@@ -37,63 +37,68 @@ WaveExcitation::WaveExcitation(const hydro::HydroDatabase& db, const hydro::Wave
   }
 }
 
-std::complex<double> WaveExcitation::transfer(int dof, double w, double beta) const {
-  const bool negative = w < 0;
+WaveExcitation::Bracket WaveExcitation::bracket(double w, double beta) const {
+  Bracket k;
+  k.negative = w < 0;
   w = std::abs(w);
   const std::size_t nw = omega_table_.size(), nb = heading_table_.size();
-  // Frequency bracket
-  std::size_t i0 = 0, i1 = 0;
-  double fw = 0.0;
-  if (w > omega_table_.back()) return 0.0;
-  if (w <= omega_table_.front()) {
-    i0 = i1 = 0;
-  } else {
-    i1 = static_cast<std::size_t>(std::upper_bound(omega_table_.begin(), omega_table_.end(), w) -
-                                  omega_table_.begin());
-    if (i1 >= nw) i1 = nw - 1;
-    i0 = i1 - 1;
-    fw = (w - omega_table_[i0]) / (omega_table_[i1] - omega_table_[i0]);
+  if (w > omega_table_.back()) {
+    k.zero = true;
+    return k;
   }
-  // Heading bracket
-  double sign = 1.0;
+  if (w > omega_table_.front()) {
+    k.i1 = static_cast<std::size_t>(std::upper_bound(omega_table_.begin(), omega_table_.end(), w) -
+                                    omega_table_.begin());
+    if (k.i1 >= nw) k.i1 = nw - 1;
+    k.i0 = k.i1 - 1;
+    k.fw = (w - omega_table_[k.i0]) / (omega_table_[k.i1] - omega_table_[k.i0]);
+  }
   double b = beta - heading_table_.front();
   b = b - kTwoPi * std::floor(b / kTwoPi) + heading_table_.front();  // [lo, lo + 2 pi)
   if (symmetric_) {
     b = std::remainder(beta, kTwoPi);  // [-pi, pi]
     if (b < 0) {
       b = -b;
-      if (kAntisymmetric[dof]) sign = -1.0;
+      k.mirrored = true;
     }
   }
-  std::size_t j0 = 0, j1 = 0;
-  double fb = 0.0;
   if (nb > 1) {
     const double lo = heading_table_.front(), hi = heading_table_.back();
     if (b >= hi) {
       if (periodic_ && hi - lo < kTwoPi - 1e-9) {
-        j0 = nb - 1;
-        j1 = 0;
-        fb = (b - hi) / (lo + kTwoPi - hi);
+        k.j0 = nb - 1;
+        k.j1 = 0;
+        k.fb = (b - hi) / (lo + kTwoPi - hi);
       } else {
-        j0 = j1 = nb - 1;
+        k.j0 = k.j1 = nb - 1;
       }
-    } else if (b <= lo) {
-      j0 = j1 = 0;
-    } else {
-      j1 = static_cast<std::size_t>(
+    } else if (b > lo) {
+      k.j1 = static_cast<std::size_t>(
           std::upper_bound(heading_table_.begin(), heading_table_.end(), b) -
           heading_table_.begin());
-      j0 = j1 - 1;
-      fb = (b - heading_table_[j0]) / (heading_table_[j1] - heading_table_[j0]);
+      k.j0 = k.j1 - 1;
+      k.fb = (b - heading_table_[k.j0]) / (heading_table_[k.j1] - heading_table_[k.j0]);
     }
   }
+  return k;
+}
+
+std::complex<double> WaveExcitation::interpolate(int dof, const Bracket& k) const {
+  if (k.zero) return 0.0;
+  const std::size_t nw = omega_table_.size(), nb = heading_table_.size();
   auto at = [&](std::size_t iw, std::size_t ib) {
     return x_[(static_cast<std::size_t>(dof) * nw + iw) * nb + ib];
   };
   // Bilinear interpolation in (w, beta)
-  const std::complex<double> v = (1 - fw) * ((1 - fb) * at(i0, j0) + fb * at(i0, j1)) +
-                                 fw * ((1 - fb) * at(i1, j0) + fb * at(i1, j1));
-  return negative ? sign * std::conj(v) : sign * v;
+  const std::complex<double> v =
+      (1 - k.fw) * ((1 - k.fb) * at(k.i0, k.j0) + k.fb * at(k.i0, k.j1)) +
+      k.fw * ((1 - k.fb) * at(k.i1, k.j0) + k.fb * at(k.i1, k.j1));
+  const double sign = k.mirrored && kAntisymmetric[dof] ? -1.0 : 1.0;
+  return k.negative ? sign * std::conj(v) : sign * v;
+}
+
+std::complex<double> WaveExcitation::transfer(int dof, double w, double beta) const {
+  return interpolate(dof, bracket(w, beta));
 }
 
 core::Vec6 WaveExcitation::force(double t, double x, double y, double psi, double u,
@@ -108,7 +113,9 @@ core::Vec6 WaveExcitation::force(double t, double x, double y, double psi, doubl
     const std::complex<double> e =
         amplitude_[m] * std::complex<double>(std::cos(arg), std::sin(arg));
     eta += e.real();
-    for (int i = 0; i < 6; ++i) f[i] += (transfer(i, we, beta) * e).real();
+    const Bracket k = bracket(we, beta);  // one table search per component, shared by the DOFs
+    if (k.zero) continue;
+    for (int i = 0; i < 6; ++i) f[i] += (interpolate(i, k) * e).real();
   }
   if (elevation) *elevation = eta;
   return f;

@@ -42,6 +42,14 @@ class WaveExcitation {
   std::complex<double> transfer(int dof, double omega_rad_s, double beta_rad) const;
 
  private:
+  struct Bracket {
+    std::size_t i0 = 0, i1 = 0, j0 = 0, j1 = 0;
+    double fw = 0.0, fb = 0.0;
+    bool negative = false, mirrored = false, zero = false;
+  };
+  Bracket bracket(double omega_rad_s, double beta_rad) const;
+  std::complex<double> interpolate(int dof, const Bracket& b) const;
+
   std::vector<double> omega_table_, heading_table_;
   std::vector<std::complex<double>> x_;  // [dof][iw][ib]
   bool periodic_ = false, symmetric_ = false;
