@@ -1,4 +1,7 @@
 #include "ice/ice_field_block.hpp"
+#include "core/triangle_mesh.hpp"
+
+#include <limits>
 
 #include <algorithm>
 #include <cmath>
@@ -82,6 +85,33 @@ void IceFieldBlock::build(const FloeField& field) {
   energy_out_ = declare_output("kinetic_energy", core::PortType::kScalar, "J");
   for (auto* w : {&hydro_force_, &hydro_moment_, &contact_force_, &contact_moment_})
     w->assign(3 * n, 0.0);
+  if (p_.contact_enabled) {
+    std::vector<core::ConvexPolyhedron> polys;
+    std::vector<core::Mat3> inertia;
+    polys.reserve(n);
+    for (const FloeShape& s : shapes_) {
+      const core::Polygon2& o = s.outline_m();
+      polys.push_back(core::ConvexPolyhedron::from_prism(std::vector<Eigen::Vector2d>(o.begin(), o.end()),
+                                                         -0.5 * s.thickness_m(), 0.5 * s.thickness_m()));
+      inertia.push_back(s.inertia_kg_m2());
+    }
+    contact_ = std::make_unique<ContactPipeline>(std::move(polys), mass_, std::move(inertia),
+                                                 p_.contact);
+    for (auto* v : {&sx_, &sy_, &sz_, &sqw_, &sqx_, &sqy_, &sqz_, &svx_, &svy_, &svz_, &swx_, &swy_,
+                    &swz_})
+      v->assign(n, 0.0);
+    contacts_out_ = declare_output("contact_count", core::PortType::kScalar, "1", true);
+    if (!p_.hull_mesh_file.empty()) {
+      has_hull_ = true;
+      contact_->add_hull(core::read_mesh(p_.hull_mesh_file));
+      hull_pose_.assign(1, core::Pose{});
+      hull_twist_.assign(1, core::Twist{});
+      hull_pose_in_ = declare_input("hull_pose", core::PortType::kPose);
+      hull_twist_in_ = declare_input("hull_twist", core::PortType::kTwist);
+      // Feedthrough: the ice load depends on where the hull is now.
+      hull_wrench_out_ = declare_output("hull_wrench", core::PortType::kWrench, "", true);
+    }
+  }
   held_z_.assign(n, 0.0);
   held_q_.assign(4 * n, 0.0);
 }
@@ -133,11 +163,92 @@ void IceFieldBlock::outputs(const core::StepContext& c, core::ConstStateView x,
   y.set(max_speed_out_, mx);
   y.set(energy_out_, ke);
   compute_contact_forces(c, x);
+  if (contact_) {
+    y.set(contacts_out_, static_cast<double>(contact_out_.floe_floe_contacts +
+                                             contact_out_.floe_hull_contacts));
+    if (has_hull_) y.set(hull_wrench_out_, contact_out_.hull_wrench[0]);
+  }
 }
 
-void IceFieldBlock::compute_contact_forces(const core::StepContext&, core::ConstStateView) const {
-  // The contact pipeline goes here (see the header); until then contact_force_ and
-  // contact_moment_ keep the zeros they were given in build().
+void IceFieldBlock::fill_contact_state(core::ConstStateView x) const {
+  const auto pos = x[position_], q = x[orientation_], v = x[velocity_], w = x[angular_velocity_];
+  for (std::size_t i = 0; i < floe_count(); ++i) {
+    const core::Quat qi = core::Quat(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]).normalized();
+    // The pipeline works in the global frame; the states hold body-frame velocities.
+    const core::Vec3 vg = qi * core::Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+    const core::Vec3 wg = qi * core::Vec3(w[3 * i], w[3 * i + 1], w[3 * i + 2]);
+    sx_[i] = pos[3 * i];
+    sy_[i] = pos[3 * i + 1];
+    sz_[i] = pos[3 * i + 2];
+    sqw_[i] = qi.w();
+    sqx_[i] = qi.x();
+    sqy_[i] = qi.y();
+    sqz_[i] = qi.z();
+    svx_[i] = vg.x();
+    svy_[i] = vg.y();
+    svz_[i] = vg.z();
+    swx_[i] = wg.x();
+    swy_[i] = wg.y();
+    swz_[i] = wg.z();
+  }
+}
+
+void IceFieldBlock::read_hull_inputs(const core::StepContext& c) const {
+  if (!has_hull_) return;
+  hull_pose_[0] = c.input_pose(hull_pose_in_);
+  hull_pose_[0].orientation.normalize();
+  hull_twist_[0] = c.input_twist(hull_twist_in_);
+}
+
+void IceFieldBlock::compute_contact_forces(const core::StepContext& c, core::ConstStateView x) const {
+  if (!contact_) return;
+  fill_contact_state(x);
+  read_hull_inputs(c);
+  const FloeSoA floes{sx_, sy_, sz_, sqw_, sqx_, sqy_, sqz_, svx_, svy_, svz_, swx_, swy_, swz_};
+  // Trial stages integrate the tangential springs from the last committed (accepted) state.
+  contact_->evaluate(floes, hull_pose_, hull_twist_, c.time() - c.step_start(), contact_out_);
+  const auto q = x[orientation_];
+  for (std::size_t i = 0; i < floe_count(); ++i) {
+    const core::Quat qi = core::Quat(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]).normalized();
+    // derivatives() works in the body frame.
+    const core::Vec3 f = qi.conjugate() * core::Vec3(contact_out_.fx[i], contact_out_.fy[i], contact_out_.fz[i]);
+    const core::Vec3 m = qi.conjugate() * core::Vec3(contact_out_.tx[i], contact_out_.ty[i], contact_out_.tz[i]);
+    for (int d = 0; d < 3; ++d) {
+      contact_force_[3 * i + d] = f[d];
+      contact_moment_[3 * i + d] = m[d];
+    }
+  }
+}
+
+void IceFieldBlock::commit_step(const core::StepContext& c, core::ConstStateView x) {
+  fill_contact_state(x);
+  read_hull_inputs(c);
+  const FloeSoA floes{sx_, sy_, sz_, sqw_, sqx_, sqy_, sqz_, svx_, svy_, svz_, swx_, swy_, swz_};
+  contact_->commit(floes, hull_pose_, hull_twist_, c.step_size());
+}
+
+double IceFieldBlock::stable_step_limit() const {
+  return contact_ ? contact_->stable_step_s(nullptr) : std::numeric_limits<double>::infinity();
+}
+
+std::string IceFieldBlock::stable_step_reason() const {
+  std::string reason;
+  if (contact_) contact_->stable_step_s(&reason);
+  return reason;
+}
+
+std::vector<core::FinalDataset> IceFieldBlock::final_datasets() const {
+  if (!contact_ || !has_hull_) return {};
+  const auto& loads = contact_->panel_loads(0);
+  core::FinalDataset normal{"hull_panel_normal_impulse", {}, {loads.size()}, "N s"};
+  core::FinalDataset tangential{"hull_panel_tangential_impulse", {}, {loads.size()}, "N s"};
+  core::FinalDataset work{"hull_panel_shear_work", {}, {loads.size()}, "J"};
+  for (const PanelLoads& l : loads) {
+    normal.data.push_back(l.normal_impulse_n_s);
+    tangential.data.push_back(l.tangential_impulse_n_s);
+    work.data.push_back(l.shear_work_j);
+  }
+  return {normal, tangential, work};
 }
 
 void IceFieldBlock::update_hydro(const core::StepContext& c, core::ConstStateView x) const {

@@ -35,6 +35,7 @@
 #include "hydro/floe_hydrodynamics.hpp"
 #include "ice/floe_field.hpp"
 #include "ice/floe_shape.hpp"
+#include "ice/contact_pipeline.hpp"
 #include "ice/ice_field_params.hpp"
 
 namespace icesim::ice {
@@ -53,6 +54,14 @@ class IceFieldBlock final : public core::Block {
                core::OutputView y) const override;
   void derivatives(const core::StepContext& c, core::ConstStateView x,
                    core::StateView dx) const override;
+  // Contact history advances once per accepted step (ice/contact_pipeline.hpp).
+  bool has_commit_step() const override { return contact_ != nullptr; }
+  void commit_step(const core::StepContext& c, core::ConstStateView x) override;
+  double stable_step_limit() const override;
+  std::string stable_step_reason() const override;
+  // Per hull panel: accumulated normal and tangential impulse and shear work (wear model input).
+  std::vector<core::FinalDataset> final_datasets() const override;
+  const ContactPipeline* contact() const { return contact_.get(); }
 
   std::size_t floe_count() const { return shapes_.size(); }
   const FloeShape& shape(std::size_t i) const { return shapes_[i]; }
@@ -100,6 +109,18 @@ class IceFieldBlock final : public core::Block {
   // Workspaces (3N each), filled by outputs()/derivatives(), never reallocated.
   mutable std::vector<double> hydro_force_, hydro_moment_;
   mutable std::vector<double> contact_force_, contact_moment_;
+  // Contact: the pipeline (null when contact is off), the floes in its global SoA form, the hull.
+  void fill_contact_state(core::ConstStateView x) const;
+  void read_hull_inputs(const core::StepContext& c) const;
+  std::unique_ptr<ContactPipeline> contact_;
+  mutable ContactOutput contact_out_;
+  mutable std::vector<double> sx_, sy_, sz_, sqw_, sqx_, sqy_, sqz_, svx_, svy_, svz_, swx_,
+      swy_, swz_;
+  mutable std::vector<core::Pose> hull_pose_;
+  mutable std::vector<core::Twist> hull_twist_;
+  bool has_hull_ = false;
+  core::InputId hull_pose_in_, hull_twist_in_;
+  core::OutputId hull_wrench_out_, contacts_out_;
   mutable long hydro_interval_index_ = -1;       // interval of the held hydro wrench (-1: none)
   mutable std::vector<double> held_z_, held_q_;  // heave (N) and attitude (4N) when held
 };

@@ -91,6 +91,14 @@ IceFieldParams IceFieldParams::read(const core::ParamReader& r, const core::Buil
   r.require(drift.size() == 2 || drift.size() == 3, "drift_velocity", "[u, v] or [u, v, w] in m/s");
   p.drift_velocity_m_s = core::Vec3(drift[0], drift[1], drift.size() == 3 ? drift[2] : 0.0);
   p.validate();
+  if (const auto c = r.optional_child("contact")) {
+    p.contact_enabled = true;
+    p.contact = read_contact_settings(*c);
+  }
+  if (const auto h = r.optional_child("hull")) {
+    p.hull_mesh_file = context.resolve_path(h->string("mesh"));
+    if (!p.contact_enabled) r.fail("hull", "a `contact` section too (a hull only acts through contact)");
+  }
   return p;
 }
 

@@ -1,6 +1,8 @@
 #include "core/block_registry.hpp"
 #include "gear/register_gear_blocks.hpp"
 #include "hydro/sea_state_reader.hpp"
+#include "ice/register_ice_blocks.hpp"
+#include "vessel/register_vessel_blocks.hpp"
 #include "tools/cli.hpp"
 
 namespace icesim::tools {
@@ -10,6 +12,8 @@ const core::BlockRegistry& block_catalog() {
     core::BlockRegistry r;
     core::register_core_blocks(r);
     gear::register_gear_blocks(r);
+    ice::register_ice_blocks(r);
+    vessel::register_vessel_blocks(r);
     r.set_environment(hydro::make_environment);
     return r;
   }();

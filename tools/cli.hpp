@@ -16,6 +16,7 @@ int command_check(const std::vector<std::string>& args);
 int command_waves(const std::vector<std::string>& args);
 int command_ice_field(const std::vector<std::string>& args);
 int command_bench(const std::vector<std::string>& args);
+int command_hydro(const std::vector<std::string>& args);
 
 // The registry of every block type of every module.
 const core::BlockRegistry& block_catalog();

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "gear/cable_benchmark.hpp"
+#include "ice/contact_benchmark.hpp"
 #include "tools/cli.hpp"
 #include "tools/options.hpp"
 
@@ -23,13 +24,31 @@ int bench_cable(const std::vector<std::string>& args) {
   return 0;
 }
 
+int bench_contact(const std::vector<std::string>& args) {
+  Options opt(args, {"--floes", "--concentration", "--steps", "--threads"}, {});
+  if (!opt.positional().empty()) throw UsageError{"unexpected argument '" + opt.positional()[0] + "'"};
+  const long floes = opt.integer("--floes", 1000);
+  const double c = opt.number("--concentration", 0.7);
+  const long steps = opt.integer("--steps", 200);
+  const long threads = opt.integer("--threads", 1);
+  if (floes < 2 || floes > 1000000) throw UsageError{"--floes: expected 2 to 1000000"};
+  if (!(c >= 0.1 && c <= 0.9)) throw UsageError{"--concentration: expected 0.1 to 0.9"};
+  if (steps < 1) throw UsageError{"--steps: expected a positive whole number"};
+  if (threads < 1 || threads > 256) throw UsageError{"--threads: expected 1 to 256"};
+  const ice::ContactBenchmarkResult r = ice::run_contact_benchmark(
+      static_cast<std::size_t>(floes), c, static_cast<std::size_t>(steps), static_cast<int>(threads));
+  std::cout << r.report();
+  return 0;
+}
+
 }  // namespace
 
 int command_bench(const std::vector<std::string>& args) {
-  if (args.empty()) throw UsageError{"expected a benchmark name: cable"};
+  if (args.empty()) throw UsageError{"expected a benchmark name: cable or contact"};
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   if (args[0] == "cable") return bench_cable(rest);
-  throw UsageError{"unknown benchmark '" + args[0] + "' (available: cable)"};
+  if (args[0] == "contact") return bench_contact(rest);
+  throw UsageError{"unknown benchmark '" + args[0] + "' (available: cable, contact)"};
 }
 
 }  // namespace icesim::tools
