@@ -15,7 +15,7 @@
 //  * rho and g are the loading condition's; A(0) is not given; C is the strip-theory restoring.
 // Forward speed U > 0: A(w) and B(w) are at the ENCOUNTER frequency w_e = omega_rad_s[i] while the
 // excitation X(w, beta) is indexed by the WAVE frequency w = omega_rad_s[i] and acts at
-// w_e = w - (w^2/g) U cos(beta) (Salvesen, Tuck & Faltinsen 1970, eq. 4). The database holds
+// w_e = w - (w^2/g) U cos(beta) (Salvesen, Tuck & Faltinsen 1970). The database holds
 // symmetric matrices only, so the symmetric part of A, B and A(inf) is stored; the antisymmetric
 // speed couplings (STF Table 1, e.g. the U B33/w^2 terms of A35 and A53) and the constant
 // speed-dependent damping StripTheoryResult::damping_infinite are dropped, and their size is
