@@ -1,13 +1,12 @@
 #include "ice/ice_field_block.hpp"
-#include "core/triangle_mesh.hpp"
-
-#include <limits>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/errors.hpp"
 #include "core/rigid_body_dynamics.hpp"
+#include "core/triangle_mesh.hpp"
 #include "hydro/wetted_surface.hpp"
 
 namespace icesim::ice {
@@ -91,14 +90,15 @@ void IceFieldBlock::build(const FloeField& field) {
     polys.reserve(n);
     for (const FloeShape& s : shapes_) {
       const core::Polygon2& o = s.outline_m();
-      polys.push_back(core::ConvexPolyhedron::from_prism(std::vector<Eigen::Vector2d>(o.begin(), o.end()),
-                                                         -0.5 * s.thickness_m(), 0.5 * s.thickness_m()));
+      polys.push_back(
+          core::ConvexPolyhedron::from_prism(std::vector<Eigen::Vector2d>(o.begin(), o.end()),
+                                             -0.5 * s.thickness_m(), 0.5 * s.thickness_m()));
       inertia.push_back(s.inertia_kg_m2());
     }
-    contact_ = std::make_unique<ContactPipeline>(std::move(polys), mass_, std::move(inertia),
-                                                 p_.contact);
-    for (auto* v : {&sx_, &sy_, &sz_, &sqw_, &sqx_, &sqy_, &sqz_, &svx_, &svy_, &svz_, &swx_, &swy_,
-                    &swz_})
+    contact_ =
+        std::make_unique<ContactPipeline>(std::move(polys), mass_, std::move(inertia), p_.contact);
+    for (auto* v :
+         {&sx_, &sy_, &sz_, &sqw_, &sqx_, &sqy_, &sqz_, &svx_, &svy_, &svz_, &swx_, &swy_, &swz_})
       v->assign(n, 0.0);
     contacts_out_ = declare_output("contact_count", core::PortType::kScalar, "1", true);
     if (!p_.hull_mesh_file.empty()) {
@@ -164,8 +164,8 @@ void IceFieldBlock::outputs(const core::StepContext& c, core::ConstStateView x,
   y.set(energy_out_, ke);
   compute_contact_forces(c, x);
   if (contact_) {
-    y.set(contacts_out_, static_cast<double>(contact_out_.floe_floe_contacts +
-                                             contact_out_.floe_hull_contacts));
+    y.set(contacts_out_,
+          static_cast<double>(contact_out_.floe_floe_contacts + contact_out_.floe_hull_contacts));
     if (has_hull_) y.set(hull_wrench_out_, contact_out_.hull_wrench[0]);
   }
 }
@@ -173,7 +173,8 @@ void IceFieldBlock::outputs(const core::StepContext& c, core::ConstStateView x,
 void IceFieldBlock::fill_contact_state(core::ConstStateView x) const {
   const auto pos = x[position_], q = x[orientation_], v = x[velocity_], w = x[angular_velocity_];
   for (std::size_t i = 0; i < floe_count(); ++i) {
-    const core::Quat qi = core::Quat(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]).normalized();
+    const core::Quat qi =
+        core::Quat(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]).normalized();
     // The pipeline works in the global frame; the states hold body-frame velocities.
     const core::Vec3 vg = qi * core::Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
     const core::Vec3 wg = qi * core::Vec3(w[3 * i], w[3 * i + 1], w[3 * i + 2]);
@@ -200,7 +201,8 @@ void IceFieldBlock::read_hull_inputs(const core::StepContext& c) const {
   hull_twist_[0] = c.input_twist(hull_twist_in_);
 }
 
-void IceFieldBlock::compute_contact_forces(const core::StepContext& c, core::ConstStateView x) const {
+void IceFieldBlock::compute_contact_forces(const core::StepContext& c,
+                                           core::ConstStateView x) const {
   if (!contact_) return;
   fill_contact_state(x);
   read_hull_inputs(c);
@@ -209,10 +211,13 @@ void IceFieldBlock::compute_contact_forces(const core::StepContext& c, core::Con
   contact_->evaluate(floes, hull_pose_, hull_twist_, c.time() - c.step_start(), contact_out_);
   const auto q = x[orientation_];
   for (std::size_t i = 0; i < floe_count(); ++i) {
-    const core::Quat qi = core::Quat(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]).normalized();
+    const core::Quat qi =
+        core::Quat(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]).normalized();
     // derivatives() works in the body frame.
-    const core::Vec3 f = qi.conjugate() * core::Vec3(contact_out_.fx[i], contact_out_.fy[i], contact_out_.fz[i]);
-    const core::Vec3 m = qi.conjugate() * core::Vec3(contact_out_.tx[i], contact_out_.ty[i], contact_out_.tz[i]);
+    const core::Vec3 f =
+        qi.conjugate() * core::Vec3(contact_out_.fx[i], contact_out_.fy[i], contact_out_.fz[i]);
+    const core::Vec3 m =
+        qi.conjugate() * core::Vec3(contact_out_.tx[i], contact_out_.ty[i], contact_out_.tz[i]);
     for (int d = 0; d < 3; ++d) {
       contact_force_[3 * i + d] = f[d];
       contact_moment_[3 * i + d] = m[d];

@@ -33,9 +33,9 @@
 #include "core/block.hpp"
 #include "core/water_kinematics.hpp"
 #include "hydro/floe_hydrodynamics.hpp"
+#include "ice/contact_pipeline.hpp"
 #include "ice/floe_field.hpp"
 #include "ice/floe_shape.hpp"
-#include "ice/contact_pipeline.hpp"
 #include "ice/ice_field_params.hpp"
 
 namespace icesim::ice {
@@ -114,8 +114,8 @@ class IceFieldBlock final : public core::Block {
   void read_hull_inputs(const core::StepContext& c) const;
   std::unique_ptr<ContactPipeline> contact_;
   mutable ContactOutput contact_out_;
-  mutable std::vector<double> sx_, sy_, sz_, sqw_, sqx_, sqy_, sqz_, svx_, svy_, svz_, swx_,
-      swy_, swz_;
+  mutable std::vector<double> sx_, sy_, sz_, sqw_, sqx_, sqy_, sqz_, svx_, svy_, svz_, swx_, swy_,
+      swz_;
   mutable std::vector<core::Pose> hull_pose_;
   mutable std::vector<core::Twist> hull_twist_;
   bool has_hull_ = false;

@@ -97,7 +97,8 @@ IceFieldParams IceFieldParams::read(const core::ParamReader& r, const core::Buil
   }
   if (const auto h = r.optional_child("hull")) {
     p.hull_mesh_file = context.resolve_path(h->string("mesh"));
-    if (!p.contact_enabled) r.fail("hull", "a `contact` section too (a hull only acts through contact)");
+    if (!p.contact_enabled)
+      r.fail("hull", "a `contact` section too (a hull only acts through contact)");
   }
   return p;
 }

@@ -9,9 +9,9 @@
 #include "core/polygon.hpp"
 #include "core/types.hpp"
 #include "hydro/floe_hydrodynamics.hpp"
+#include "ice/contact_settings.hpp"
 #include "ice/floe_field.hpp"
 #include "ice/floe_field_generator.hpp"
-#include "ice/contact_settings.hpp"
 
 namespace icesim::ice {
 

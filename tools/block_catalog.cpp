@@ -2,8 +2,8 @@
 #include "gear/register_gear_blocks.hpp"
 #include "hydro/sea_state_reader.hpp"
 #include "ice/register_ice_blocks.hpp"
-#include "vessel/register_vessel_blocks.hpp"
 #include "tools/cli.hpp"
+#include "vessel/register_vessel_blocks.hpp"
 
 namespace icesim::tools {
 

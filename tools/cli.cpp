@@ -23,7 +23,9 @@ const std::map<std::string, Command>& commands() {
       {"run", {command_run, "run a scenario and write DIR/results.h5"}},
       {"bench", {command_bench, "throughput benchmarks: bench cable --nodes N [--seconds S]"}},
       {"check", {command_check, "validate a scenario and print it fully resolved; runs nothing"}},
-      {"hydro", {command_hydro, "hydrodynamic databases: hydro fit (radiation state-space models)"}},
+      {"hydro",
+       {command_hydro,
+        "hydrodynamic databases: hydro fit (radiation models), hydro strip (strip theory)"}},
       {"ice-field", {command_ice_field, "generate a broken-ice floe field (CSV or HDF5)"}},
       {"waves", {command_waves, "synthesise a JONSWAP/PM wave elevation series (HDF5 or CSV)"}},
   };
@@ -47,6 +49,8 @@ void print_help() {
       "  icesim ice-field --width W --length L --concentration C --size S [--size-spread F]\n"
       "                   --thickness T [--thickness-spread F] [--seed N] --out FILE\n"
       "  icesim hydro fit (--wamit ROOT | --database FILE) [--out FILE] [--max-order N]\n"
+      "  icesim hydro strip --sections FILE --condition FILE [--speed U] [--headings DEG,...]\n"
+      "               [--frequencies W0:W1:N] [--wamit ROOT] [--mesh FILE] --out FILE\n"
       "  icesim bench cable --nodes N [--seconds S]\n"
       "  icesim bench contact --floes N --concentration C [--steps S] [--threads T]\n\n"
       "options:\n"

@@ -26,7 +26,8 @@ int bench_cable(const std::vector<std::string>& args) {
 
 int bench_contact(const std::vector<std::string>& args) {
   Options opt(args, {"--floes", "--concentration", "--steps", "--threads"}, {});
-  if (!opt.positional().empty()) throw UsageError{"unexpected argument '" + opt.positional()[0] + "'"};
+  if (!opt.positional().empty())
+    throw UsageError{"unexpected argument '" + opt.positional()[0] + "'"};
   const long floes = opt.integer("--floes", 1000);
   const double c = opt.number("--concentration", 0.7);
   const long steps = opt.integer("--steps", 200);
@@ -35,8 +36,9 @@ int bench_contact(const std::vector<std::string>& args) {
   if (!(c >= 0.1 && c <= 0.9)) throw UsageError{"--concentration: expected 0.1 to 0.9"};
   if (steps < 1) throw UsageError{"--steps: expected a positive whole number"};
   if (threads < 1 || threads > 256) throw UsageError{"--threads: expected 1 to 256"};
-  const ice::ContactBenchmarkResult r = ice::run_contact_benchmark(
-      static_cast<std::size_t>(floes), c, static_cast<std::size_t>(steps), static_cast<int>(threads));
+  const ice::ContactBenchmarkResult r =
+      ice::run_contact_benchmark(static_cast<std::size_t>(floes), c,
+                                 static_cast<std::size_t>(steps), static_cast<int>(threads));
   std::cout << r.report();
   return 0;
 }
