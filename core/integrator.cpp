@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -206,22 +207,14 @@ void Integrator::start(double t, const std::vector<double>& x) {
       check_cvode(CVodeSetMaxStep(m.cvode, settings_.max_step_s), "CVodeSetMaxStep", t);
     if (settings_.step_s > 0)
       check_cvode(CVodeSetInitStep(m.cvode, settings_.step_s), "CVodeSetInitStep", t);
-    if (method == "cvode_bdf") {
-      const auto n = static_cast<sunindextype>(m.size);
-      m.jac = SUNDenseMatrix(n, n, m.ctx);
-      check_ptr(m.jac, "SUNDenseMatrix");
-      m.ls = SUNLinSol_Dense(m.y, m.jac, m.ctx);
-      check_ptr(m.ls, "SUNLinSol_Dense");
-      check_cvode(CVodeSetLinearSolver(m.cvode, m.ls, m.jac), "CVodeSetLinearSolver", t);
-    } else {
-      // Adams with Newton and a dense Jacobian too: robust for the small systems it is chosen for.
-      const auto n = static_cast<sunindextype>(m.size);
-      m.jac = SUNDenseMatrix(n, n, m.ctx);
-      check_ptr(m.jac, "SUNDenseMatrix");
-      m.ls = SUNLinSol_Dense(m.y, m.jac, m.ctx);
-      check_ptr(m.ls, "SUNLinSol_Dense");
-      check_cvode(CVodeSetLinearSolver(m.cvode, m.ls, m.jac), "CVodeSetLinearSolver", t);
-    }
+    // Newton iteration with a dense Jacobian for both: robust for the small stiff systems these
+    // methods are chosen for.
+    const auto n = static_cast<sunindextype>(m.size);
+    m.jac = SUNDenseMatrix(n, n, m.ctx);
+    check_ptr(m.jac, "SUNDenseMatrix");
+    m.ls = SUNLinSol_Dense(m.y, m.jac, m.ctx);
+    check_ptr(m.ls, "SUNLinSol_Dense");
+    check_cvode(CVodeSetLinearSolver(m.cvode, m.ls, m.jac), "CVodeSetLinearSolver", t);
     return;
   }
 
@@ -232,20 +225,15 @@ void Integrator::start(double t, const std::vector<double>& x) {
   if (m.table) {
     check_arkode(ARKStepSetTables(m.erk, m.table->q, m.table->p, nullptr, m.table),
                  "ARKStepSetTables", t);
-  } else if (method == "heun") {
-    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, ARKODE_HEUN_EULER_2_1_2),
-                 "ARKStepSetTableNum", t);
-  } else if (method == "rk3") {
-    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, ARKODE_BOGACKI_SHAMPINE_4_2_3),
-                 "ARKStepSetTableNum", t);
-  } else if (method == "dopri5") {
-    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, ARKODE_DORMAND_PRINCE_7_4_5),
-                 "ARKStepSetTableNum", t);
-  } else if (method == "verner6") {
-    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, ARKODE_VERNER_8_5_6),
-                 "ARKStepSetTableNum", t);
-  } else if (method == "fehlberg8") {
-    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, ARKODE_FEHLBERG_13_7_8),
+  } else {
+    // ARKODE's own explicit tables (SUNDIALS 6.4 arkode_butcher_erk.h).
+    static const std::map<std::string, ARKODE_ERKTableID> tables = {
+        {"heun", ARKODE_HEUN_EULER_2_1_2},
+        {"rk3", ARKODE_BOGACKI_SHAMPINE_4_2_3},
+        {"dopri5", ARKODE_DORMAND_PRINCE_7_4_5},
+        {"verner6", ARKODE_VERNER_8_5_6},
+        {"fehlberg8", ARKODE_FEHLBERG_13_7_8}};
+    check_arkode(ARKStepSetTableNum(m.erk, ARKODE_DIRK_NONE, tables.at(method)),
                  "ARKStepSetTableNum", t);
   }
   check_arkode(ARKStepSetMaxNumSteps(m.erk, 100000000), "ARKStepSetMaxNumSteps", t);

@@ -3,13 +3,13 @@
 //
 // Frequencies: all on the lattice omega = n * delta, delta = 2 pi / T_r, with T_r the simulated
 // duration, or longer if the band would otherwise give fewer than 4 lattice cells per bin
-// (T_r = max(duration, 8 pi N / (omega_max - omega_min))). The band [omega_min, omega_max] is split into N equal-width bins of whole lattice
-// cells and each component takes one random lattice frequency in its bin. A sum of lattice
-// frequencies repeats with period T_r / gcd(n_i); make_realisation enforces gcd(n_i) = 1 (N >= 2),
-// so the fundamental period is exactly T_r >= duration and the series never repeats within the run
-// (with equal spacing d omega it would repeat after 2 pi / d omega, e.g. 314 s for 100 components
-// over 2 rad/s). Distinct lattice frequencies are also orthogonal over T_r, which FFT synthesis
-// uses.
+// (T_r = max(duration, 8 pi N / (omega_max - omega_min))). The band [omega_min, omega_max] is split
+// into N equal-width bins of whole lattice cells and each component takes one random lattice
+// frequency in its bin. A sum of lattice frequencies repeats with period T_r / gcd(n_i);
+// make_realisation enforces gcd(n_i) = 1 (N >= 2), so the fundamental period is exactly T_r >=
+// duration and the series never repeats within the run (with equal spacing d omega it would repeat
+// after 2 pi / d omega, e.g. 314 s for 100 components over 2 rad/s). Distinct lattice frequencies
+// are also orthogonal over T_r, which FFT synthesis uses.
 //
 // Amplitudes are deterministic, a_i = sqrt(2 S(omega_i) d omega_i), d omega_i the bin width;
 // phases are uniform random in [0, 2 pi). (Deterministic amplitudes fix m0 exactly; Tucker,
