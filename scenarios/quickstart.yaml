@@ -1,3 +1,3 @@
 # The default scenario: points at the most representative complete scenario icesim ships.
 # `icesim run scenarios/quickstart.yaml` runs the scenario named here (relative to this file).
-use: examples/tumbling_body.yaml
+use: examples/floating_floes.yaml
