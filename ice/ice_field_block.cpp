@@ -102,7 +102,7 @@ void IceFieldBlock::build(const FloeField& field) {
       v->assign(n, 0.0);
     contacts_out_ = declare_output("contact_count", core::PortType::kScalar, "1", true);
     if (!p_.hull_mesh_file.empty()) {
-      has_hull_ = true;
+      has_hull_ = has_hull_pose_ = true;
       contact_->add_hull(core::read_mesh(p_.hull_mesh_file));
       hull_pose_.assign(1, core::Pose{});
       hull_twist_.assign(1, core::Twist{});
@@ -111,6 +111,16 @@ void IceFieldBlock::build(const FloeField& field) {
       // Feedthrough: the ice load depends on where the hull is now.
       hull_wrench_out_ = declare_output("hull_wrench", core::PortType::kWrench, "", true);
     }
+  }
+  if (!p_.regions.empty()) {
+    if (!has_hull_pose_) {
+      has_hull_pose_ = true;
+      hull_pose_in_ = declare_input("hull_pose", core::PortType::kPose);
+    }
+    for (const DetectionRegion& r : p_.regions)
+      region_out_.push_back(
+          declare_output("floes_in_" + r.name, core::PortType::kScalar, "1", true));
+    region_counts_.assign(p_.regions.size(), 0.0);
   }
   held_z_.assign(n, 0.0);
   held_q_.assign(4 * n, 0.0);
@@ -167,6 +177,11 @@ void IceFieldBlock::outputs(const core::StepContext& c, core::ConstStateView x,
     y.set(contacts_out_,
           static_cast<double>(contact_out_.floe_floe_contacts + contact_out_.floe_hull_contacts));
     if (has_hull_) y.set(hull_wrench_out_, contact_out_.hull_wrench[0]);
+  }
+  if (!region_out_.empty()) {
+    core::Pose vessel = c.input_pose(hull_pose_in_);
+    count_floes_in_regions(p_.regions, vessel, x[position_], region_counts_);
+    for (std::size_t k = 0; k < region_out_.size(); ++k) y.set(region_out_[k], region_counts_[k]);
   }
 }
 
@@ -230,6 +245,17 @@ void IceFieldBlock::commit_step(const core::StepContext& c, core::ConstStateView
   read_hull_inputs(c);
   const FloeSoA floes{sx_, sy_, sz_, sqw_, sqx_, sqy_, sqz_, svx_, svy_, svz_, swx_, swy_, swz_};
   contact_->commit(floes, hull_pose_, hull_twist_, c.step_size());
+}
+
+core::EventResult IceFieldBlock::after_step(const core::StepContext& c, core::StateBuffer& x) {
+  core::EventResult r;
+  if (c.time() < p_.stop_after_s) return r;
+  count_floes_in_regions(p_.regions, c.input_pose(hull_pose_in_), x[position_], region_counts_);
+  for (std::size_t k : p_.stop_regions)
+    if (region_counts_[k] > 0.0) return r;
+  r.stop = true;
+  r.message = "no floe left in the stop_when_empty regions: the field has passed";
+  return r;
 }
 
 double IceFieldBlock::stable_step_limit() const {

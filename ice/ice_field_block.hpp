@@ -6,7 +6,9 @@
 //   floe_orientation       4N  1      unit quaternion [w x y z], body -> global
 //   floe_velocity          3N  m/s    velocity of the centre of mass, body frame
 //   floe_angular_velocity  3N  rad/s  body frame
-// Outputs: floe_count, mean_speed (m/s), max_speed (m/s), kinetic_energy (J, with added mass).
+// Outputs: floe_count, mean_speed (m/s), max_speed (m/s), kinetic_energy (J, with added mass);
+// with detection regions, floes_in_<region> (count of floe centres inside, ice/detection_regions).
+// Input hull_pose (the vessel) when there is a hull or a detection region.
 //
 // Equations per floe, body frame, with the added mass A diagonal (REFERENCES.md sec. 3;
 // Kirchhoff's equations for a body with an added-mass tensor: Newman 1977, "Marine
@@ -57,6 +59,9 @@ class IceFieldBlock final : public core::Block {
   // Contact history advances once per accepted step (ice/contact_pipeline.hpp).
   bool has_commit_step() const override { return contact_ != nullptr; }
   void commit_step(const core::StepContext& c, core::ConstStateView x) override;
+  // Ends the run once the stop_when_empty regions are all empty (the field has passed).
+  bool has_events() const override { return !p_.stop_regions.empty(); }
+  core::EventResult after_step(const core::StepContext& c, core::StateBuffer& x) override;
   double stable_step_limit() const override;
   std::string stable_step_reason() const override;
   // Per hull panel: accumulated normal and tangential impulse and shear work (wear model input).
@@ -119,6 +124,9 @@ class IceFieldBlock final : public core::Block {
   mutable std::vector<core::Pose> hull_pose_;
   mutable std::vector<core::Twist> hull_twist_;
   bool has_hull_ = false;
+  bool has_hull_pose_ = false;  // hull_pose input declared (a hull mesh or detection regions)
+  std::vector<core::OutputId> region_out_;
+  mutable std::vector<double> region_counts_;
   core::InputId hull_pose_in_, hull_twist_in_;
   core::OutputId hull_wrench_out_, contacts_out_;
   mutable long hydro_interval_index_ = -1;       // interval of the held hydro wrench (-1: none)

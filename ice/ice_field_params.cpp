@@ -100,6 +100,20 @@ IceFieldParams IceFieldParams::read(const core::ParamReader& r, const core::Buil
     if (!p.contact_enabled)
       r.fail("hull", "a `contact` section too (a hull only acts through contact)");
   }
+  p.regions = read_detection_regions(r);
+  if (const auto stop = r.optional_child("stop_when_empty")) {
+    const YAML::Node names = stop->raw("regions");
+    stop->require(names.IsSequence() && names.size() > 0, "regions",
+                  "a list of detection-region names");
+    for (const YAML::Node& n : names) {
+      const std::string name = n.as<std::string>();
+      std::size_t k = 0;
+      while (k < p.regions.size() && p.regions[k].name != name) ++k;
+      stop->require(k < p.regions.size(), "regions", "names of regions under `regions`");
+      p.stop_regions.push_back(k);
+    }
+    p.stop_after_s = stop->non_negative("after", 0.0);
+  }
   return p;
 }
 

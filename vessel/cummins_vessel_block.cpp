@@ -102,7 +102,10 @@ CumminsVesselBlock::CumminsVesselBlock(std::string name, VesselParams p,
   euler_out_ = declare_output("euler_angles", core::PortType::kVector3, "rad");
   thrust_out_ = declare_output("thrust", core::PortType::kScalar, "N");
   yaw_out_ = declare_output("yaw_moment", core::PortType::kScalar, "N m");
-  tow_out_ = declare_output("tow_force", core::PortType::kScalar, "N", /*feedthrough=*/true);
+  // tow_force depends on the external wrench at the same instant only in towing mode; declaring
+  // it feedthrough otherwise would make a loop of every ice or gear load fed back to the hull.
+  tow_out_ = declare_output("tow_force", core::PortType::kScalar, "N",
+                            /*feedthrough=*/p_.towing.enabled);
   eta_out_ = declare_output("wave_elevation", core::PortType::kScalar, "m");
   xte_out_ = declare_output("cross_track_error", core::PortType::kScalar, "m");
   tip_pose_out_ = declare_output("crane_tip_pose", core::PortType::kPose);

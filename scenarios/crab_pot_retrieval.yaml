@@ -1,0 +1,97 @@
+# The product's main job (REFERENCES.md section 5; issue 8): the crab vessel retrieves a string of
+# pots on its starboard side while a broken ice field drifts over the string in JONSWAP waves.
+#
+# Frames: global x east, y north, z up; the vessel starts at the origin heading along +x (east)
+# at the set speed; the body frame is x forward, y to port, z up, origin on the waterline at the
+# LCG (scenarios/vessels/crab_vessel/README.md). The waves and the ice come from 28 deg on the
+# starboard bow: they travel towards 152 deg (docs/waves.md: direction = where they go).
+#
+# Blocks: `ship` (Cummins vessel from its strip-theory database, speed and heading control),
+# `ice` (the floe field with floe-floe and floe-hull contact, and the detection regions that
+# travel with the ship), `gear` (the pot string hauled by the winch at the crane tip).
+# The ice load on the hull and the gear's top tension act on the ship through its wrench input.
+#
+# Detection regions (ship frame, m): `starboard` covers the ship's length and 20 m to starboard
+# of the centreline; `critical` is where the gear enters the water: the 95 % rectangle of the
+# water-entry distribution of a run without ice, 20 m x 8 m as in the study (docs/crab_pot.md).
+#
+# The sweep (scenarios/crab_pot_sweep.yaml) varies ice.field.generate.{concentration, floe_size,
+# thickness, width, length}, environment.waves.hs, and the speed (ship and winch together).
+description: crab vessel retrieving a pot string in drifting broken ice and JONSWAP waves
+simulation:
+  duration: 240         # s: the 300 m field passes the ship in about 220 s at 1.5 m/s
+  output_interval: 0.2  # s
+  seed: 1
+  integrator:
+    method: heun
+    step: 0.01          # s
+environment:
+  water: {depth: 100}   # m
+  waves:
+    spectrum: jonswap
+    hs: 3.0             # m
+    t1: 11.0            # s, mean period
+    direction: 152      # deg, towards: from 28 deg on the starboard bow
+    components: 60
+    seed: 7
+  current:
+    velocity: [-0.221, 0.117, 0.0]  # m/s, 0.25 m/s towards 152 deg: carries the ice over the string
+blocks:
+  - type: vessel
+    name: ship
+    database: vessels/crab_vessel/database_1p5.h5
+    mass: 1.70e6                          # kg (condition.yaml)
+    inertia: [3.41e7, 3.825e8, 3.825e8]   # kg m2: radii of gyration 4.48, 15, 15 m
+    cog: [0.0, 0.0, 0.57]                 # m: KG 4.37 m, waterline 3.8 m above the keel
+    linear_damping: [0, 0, 0, 2.0e6, 0, 0]  # roll: viscous roll damping the strip theory lacks
+    resistance: {model: ittc57, wetted_surface: 850, length: 60, form_factor: 0.25}
+    speed_control: {speed: 1.5, kp: 2.0e5, ki: 2.0e4, max_thrust: 3.0e5, min_thrust: -1.5e5}
+    heading_control: {heading: 0, kp: 4.0e7, ki: 1.0e5, kd: 3.0e8, max_moment: 8.0e6}
+    velocity: [1.5, 0, 0, 0, 0, 0]        # m/s, deg/s
+    crane_tip: [10.0, -8.0, 7.2]          # m: winch point 8 m to starboard, 7.2 m above the water
+  - type: ice_field
+    name: ice
+    field:
+      generate:
+        width: 300            # m, along x
+        length: 300           # m, along y
+        concentration: 0.5
+        floe_size: 10         # m, equivalent diameter
+        size_spread: 0.2
+        thickness: 0.5        # m
+        thickness_spread: 0.2
+        offset: [40, -170]    # m: starts just ahead of the bow, mostly to starboard
+    density: 900
+    drag_coefficient: 1.0
+    vertical_drag_coefficient: 1.0
+    skin_friction_coefficient: 0.0055
+    panel_size: 0
+    hydro_interval: 0.1       # s: floe wave loads updated at 10 Hz, hydrostatics corrected
+    drift_velocity: [-0.221, 0.117]
+    contact:
+      ice_ice: {law: viscoelastic_plastic, normal_stiffness: 1.0e7, normal_damping: 2.0e5,
+                compressive_strength: 2.0e6, tangential_stiffness: 5.0e6, friction: 0.3}
+      ice_hull: {law: viscoelastic_plastic, normal_stiffness: 1.0e7, normal_damping: 2.0e5,
+                 compressive_strength: 2.0e6, tangential_stiffness: 5.0e6, friction: 0.1}
+    hull: {mesh: vessels/crab_vessel/hull.stl}
+    regions:
+      - {name: starboard, x: [-31.5, 31.5], y: [-20.0, 0.0]}
+      - {name: critical, x: [0.0, 20.0], y: [-16.0, -8.0]}
+      - {name: approach, x: [31.5, 1000.0], y: [-20.0, 0.0]}  # ahead of the starboard region
+    stop_when_empty: {regions: [approach, starboard], after: 20}  # s: stop once the ice has passed
+  - type: cable
+    name: gear
+    sections:
+      - {segments: 40, segment_length: 5.0, mass_per_length: 0.5, diameter: 0.02, ea: 4.0e5,
+         internal_damping: 400, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
+    top: {end: attached, attachment_point: [10.0, -8.0, 7.2], position: [10.0, -8.0, 7.2]}
+    bottom: {end: free, position: [160.0, -8.0, -99.0]}
+    seabed: {enabled: true, stiffness: 1.0e5, damping: 1.0e3, friction: 0.5, friction_velocity: 0.05}
+    winch: {speed: 1.5, start_time: 0.0, minimum_segments: 2}
+connections:
+  - {from: ship.pose, to: ice.hull_pose}
+  - {from: ship.twist, to: ice.hull_twist}
+  - {from: ice.hull_wrench, to: ship.external_wrench}
+  - {from: ship.pose, to: gear.top_pose}
+  - {from: ship.twist, to: gear.top_twist}
+  - {from: gear.top_wrench, to: ship.external_wrench}
