@@ -74,10 +74,11 @@ void IceFieldBlock::build(const FloeField& field) {
     const core::Vec2& c = s.outline_centroid_m();
     initial_position_.emplace_back(c.x(), c.y(), s.free_floating_centre_height_m(rho_w));
   }
-  position_ = declare_state("floe_position", 3 * n, "m");
-  orientation_ = declare_state("floe_orientation", 4 * n, "1");
-  velocity_ = declare_state("floe_velocity", 3 * n, "m/s");
-  angular_velocity_ = declare_state("floe_angular_velocity", 3 * n, "rad/s");
+  const bool rec = p_.record_states;
+  position_ = declare_state("floe_position", 3 * n, "m", rec);
+  orientation_ = declare_state("floe_orientation", 4 * n, "1", rec);
+  velocity_ = declare_state("floe_velocity", 3 * n, "m/s", rec);
+  angular_velocity_ = declare_state("floe_angular_velocity", 3 * n, "rad/s", rec);
   count_out_ = declare_output("floe_count", core::PortType::kScalar, "1");
   mean_speed_out_ = declare_output("mean_speed", core::PortType::kScalar, "m/s");
   max_speed_out_ = declare_output("max_speed", core::PortType::kScalar, "m/s");

@@ -90,6 +90,7 @@ IceFieldParams IceFieldParams::read(const core::ParamReader& r, const core::Buil
   const std::vector<double> drift = r.numbers("drift_velocity", {0.0, 0.0});
   r.require(drift.size() == 2 || drift.size() == 3, "drift_velocity", "[u, v] or [u, v, w] in m/s");
   p.drift_velocity_m_s = core::Vec3(drift[0], drift[1], drift.size() == 3 ? drift[2] : 0.0);
+  p.record_states = r.boolean("record_states", p.record_states);
   p.validate();
   if (const auto c = r.optional_child("contact")) {
     p.contact_enabled = true;

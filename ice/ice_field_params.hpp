@@ -28,9 +28,10 @@ struct IceFieldParams {
   double hydro_interval_s = 0.0;             // hydro_interval: 0 = every evaluation
   bool hold_restoring_correction = true;     // hydro_hold_correction: linear restoring on the hold
   core::Vec3 drift_velocity_m_s = core::Vec3::Zero();  // drift_velocity: initial, global frame
-  bool contact_enabled = false;          // contact: present -> floe-floe (and floe-hull) contact on
-  ContactSettings contact;               // contact.ice_ice, contact.ice_hull, contact.safety_factor
-  std::string hull_mesh_file;            // hull.mesh: body-frame hull mesh (STL/OBJ), resolved
+  bool record_states = true;     // record_states: write the floe states (13 N columns) every output
+  bool contact_enabled = false;  // contact: present -> floe-floe (and floe-hull) contact on
+  ContactSettings contact;       // contact.ice_ice, contact.ice_hull, contact.safety_factor
+  std::string hull_mesh_file;    // hull.mesh: body-frame hull mesh (STL/OBJ), resolved
   std::vector<DetectionRegion> regions;  // regions: floe counts in the hull_pose frame
   // stop_when_empty: {regions: [...], after: s}: end the run once every listed region is empty
   // (the field has passed the ship), checked at accepted steps from `after` on.

@@ -20,7 +20,7 @@
 description: crab vessel retrieving a pot string in drifting broken ice and JONSWAP waves
 simulation:
   duration: 240         # s: the 300 m field passes the ship in about 220 s at 1.5 m/s
-  output_interval: 0.2  # s
+  output_interval: 0.02 # s: resolves each floe impact (contact half-period ~0.2 s) for the peaks
   seed: 1
   integrator:
     method: heun
@@ -68,6 +68,7 @@ blocks:
     panel_size: 0
     hydro_interval: 0.1       # s: floe wave loads updated at 10 Hz, hydrostatics corrected
     drift_velocity: [-0.221, 0.117]
+    record_states: false      # 13 values per floe at 50 Hz would be ~0.7 GB; the loads are kept
     contact:
       ice_ice: {law: viscoelastic_plastic, normal_stiffness: 1.0e7, normal_damping: 2.0e5,
                 compressive_strength: 2.0e6, tangential_stiffness: 5.0e6, friction: 0.3}
