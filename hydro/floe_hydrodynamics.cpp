@@ -5,6 +5,8 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "hydro/prism_below_plane.hpp"
+#include "hydro/sea_state.hpp"
 #include "hydro/wetted_surface.hpp"
 
 namespace icesim::hydro {
@@ -38,6 +40,7 @@ void FloeHydroParams::validate() const {
 FloeHydrodynamics::FloeHydrodynamics(const core::WaterKinematics& water, FloeHydroParams params)
     : water_(&water), p_(params) {
   p_.validate();
+  sea_ = dynamic_cast<const SeaState*>(&water);
   rho_ = water.water_density();
   g_ = water.gravity();
   vertex_begin_.push_back(0);
@@ -46,7 +49,8 @@ FloeHydrodynamics::FloeHydrodynamics(const core::WaterKinematics& water, FloeHyd
 }
 
 std::size_t FloeHydrodynamics::add_floe(const FloeHydroGeometry& g) {
-  const core::TriangleMesh mesh = refine_mesh(g.mesh, p_.panel_size_m);
+  const bool panel = p_.model == FloeHydroModel::panel;
+  const core::TriangleMesh mesh = panel ? refine_mesh(g.mesh, p_.panel_size_m) : g.mesh;
   const double area = std::abs(core::signed_area(g.outline_m));
   if (!(area > 0.0) || !(g.mass_kg > 0.0) || !(g.thickness_m > 0.0))
     throw core::InputError("floe: expected a positive waterplane area, mass and thickness");
@@ -57,6 +61,32 @@ std::size_t FloeHydrodynamics::add_floe(const FloeHydroGeometry& g) {
   draught_.push_back(std::min(g.thickness_m, g.mass_kg / (rho_ * area)));
   radius_.push_back(std::sqrt(area / M_PI));  // equivalent disc
   added_mass_.push_back(thin_floe_added_mass(area, draught_.back(), rho_, p_.added_mass));
+
+  // local_plane: the prism's centroidal outline moments and nominal centre of buoyancy (the
+  // free-floating one, half the draught above the bottom).
+  const core::AreaMoments om = core::area_moments(g.outline_m);
+  half_t_.push_back(0.5 * g.thickness_m);
+  cob_z_.push_back(-0.5 * g.thickness_m + 0.5 * draught_.back());
+  rxx_.push_back(om.iyy_m4 / om.area_m2);  // <x^2> (core::AreaMoments: iyy = integral x^2)
+  rxy_.push_back(om.ixy_m4 / om.area_m2);
+  ryy_.push_back(om.ixx_m4 / om.area_m2);
+  max_outline_ = std::max(max_outline_, g.outline_m.size());
+  meshes_.push_back(mesh);
+  for (const core::Vec2& o : g.outline_m) {
+    ox_.push_back(o.x());
+    oy_.push_back(o.y());
+  }
+  outline_begin_.push_back(ox_.size());
+  if (!panel) {
+    for (auto* w : {&px_, &py_, &pz_, &peta_, &pex_, &pey_, &pu_, &pv_, &pw_, &pax_, &pay_, &paz_,
+                    &pjx_, &pjy_})
+      w->resize(mass_.size());
+    clip_x_.resize(2 * (max_outline_ + 2));
+    clip_y_.resize(2 * (max_outline_ + 2));
+    vertex_begin_.push_back(0);
+    triangle_begin_.push_back(0);
+    return i;
+  }
 
   const std::uint32_t base = static_cast<std::uint32_t>(bx_.size());
   for (const core::Vec3& v : mesh.vertices()) {
@@ -69,14 +99,8 @@ std::size_t FloeHydrodynamics::add_floe(const FloeHydroGeometry& g) {
     tri_b_.push_back(base + t[1]);
     tri_c_.push_back(base + t[2]);
   }
-  for (const core::Vec2& o : g.outline_m) {
-    ox_.push_back(o.x());
-    oy_.push_back(o.y());
-  }
   vertex_begin_.push_back(bx_.size());
   triangle_begin_.push_back(tri_a_.size());
-  outline_begin_.push_back(ox_.size());
-  meshes_.push_back(mesh);
 
   // Workspaces for the largest possible batch.
   const std::size_t nv = bx_.size();
@@ -94,6 +118,19 @@ void FloeHydrodynamics::compute(double t, std::span<const double> position,
                                 std::span<const double> velocity,
                                 std::span<const double> angular_velocity,
                                 std::span<double> force_body, std::span<double> moment_body) const {
+  if (p_.model == FloeHydroModel::local_plane)
+    compute_local_plane(t, position, orientation, velocity, angular_velocity, force_body,
+                        moment_body);
+  else
+    compute_panel(t, position, orientation, velocity, angular_velocity, force_body, moment_body);
+}
+
+void FloeHydrodynamics::compute_panel(double t, std::span<const double> position,
+                                      std::span<const double> orientation,
+                                      std::span<const double> velocity,
+                                      std::span<const double> angular_velocity,
+                                      std::span<double> force_body,
+                                      std::span<double> moment_body) const {
   const std::size_t n = size();
   // 1. Panel vertices to the global frame, then one elevation() call for all of them.
   for (std::size_t f = 0; f < n; ++f) {
@@ -155,43 +192,147 @@ void FloeHydrodynamics::compute(double t, std::span<const double> position,
     core::Vec3 fb = rt * force;
     core::Vec3 mb = rt * moment;
 
-    // 4. Diffraction approximation sum_j A_ij a_j with the undisturbed acceleration at the
-    // centre (REFERENCES.md sec. 3; translational terms only, A is diagonal).
+    // 4.-5. Diffraction and drag with the kinematics at the centre.
     const std::size_t cq = q + f;
-    const FloeAddedMass& am = added_mass_[f];
-    if (p_.diffraction) {
-      const core::Vec3 a_b = rt * core::Vec3(kax_[cq], kay_[cq], kaz_[cq]);
-      fb += am.translation_kg.cwiseProduct(a_b);
-    }
+    add_diffraction_and_drag(f, rt, core::Vec3(ku_[cq], kv_[cq], kw_[cq]),
+                             core::Vec3(kax_[cq], kay_[cq], kaz_[cq]), velocity, angular_velocity,
+                             fb, mb);
 
-    // 5. Morison drag with the relative velocity at the centre (REFERENCES.md sec. 3).
-    const core::Vec3 vr = rt * core::Vec3(ku_[cq], kv_[cq], kw_[cq]) - vec_at(velocity, f);
-    const double uh = std::hypot(vr.x(), vr.y());
-    if (uh > 0.0) {
-      // Width of the outline across the flow: extent along the horizontal normal to u_r.
-      const double nx = -vr.y() / uh, ny = vr.x() / uh;
-      double lo = 0.0, hi = 0.0;
-      for (std::size_t o = outline_begin_[f]; o < outline_begin_[f + 1]; ++o) {
-        const double s = nx * ox_[o] + ny * oy_[o];
-        if (o == outline_begin_[f] || s < lo) lo = s;
-        if (o == outline_begin_[f] || s > hi) hi = s;
-      }
-      const double side_area = (hi - lo) * draught_[f];
-      const double k_h =
-          0.5 * rho_ * (p_.drag_coefficient * side_area + p_.skin_friction_coefficient * area_[f]) *
-          uh;
-      fb.x() += k_h * vr.x();
-      fb.y() += k_h * vr.y();
+    for (int d = 0; d < 3; ++d) {
+      force_body[3 * f + d] = fb[d];
+      moment_body[3 * f + d] = mb[d];
     }
-    fb.z() += 0.5 * rho_ * p_.vertical_drag_coefficient * area_[f] * std::abs(vr.z()) * vr.z();
-    const core::Vec3 w = vec_at(angular_velocity, f);
-    const double r5 = std::pow(radius_[f], 5);
-    const double k_rp = 0.5 * rho_ * p_.vertical_drag_coefficient * (8.0 / 15.0) * r5;
-    const double k_y = 0.5 * rho_ * p_.skin_friction_coefficient * (2.0 * M_PI / 5.0) * r5;
-    mb.x() -= k_rp * std::abs(w.x()) * w.x();
-    mb.y() -= k_rp * std::abs(w.y()) * w.y();
-    mb.z() -= k_y * std::abs(w.z()) * w.z();
+  }
+}
 
+void FloeHydrodynamics::add_diffraction_and_drag(std::size_t f, const core::Mat3& rt,
+                                                 const core::Vec3& ub, const core::Vec3& ab,
+                                                 std::span<const double> velocity,
+                                                 std::span<const double> angular_velocity,
+                                                 core::Vec3& fb, core::Vec3& mb) const {
+  // Diffraction approximation sum_j A_ij a_j with the undisturbed acceleration at the
+  // centre (REFERENCES.md sec. 3; translational terms only, A is diagonal).
+  const FloeAddedMass& am = added_mass_[f];
+  if (p_.diffraction) {
+    const core::Vec3 a_b = rt * ab;
+    fb += am.translation_kg.cwiseProduct(a_b);
+  }
+
+  // Morison drag with the relative velocity at the centre (REFERENCES.md sec. 3).
+  const core::Vec3 vr = rt * ub - vec_at(velocity, f);
+  const double uh = std::hypot(vr.x(), vr.y());
+  if (uh > 0.0) {
+    // Width of the outline across the flow: extent along the horizontal normal to u_r.
+    const double nx = -vr.y() / uh, ny = vr.x() / uh;
+    double lo = 0.0, hi = 0.0;
+    for (std::size_t o = outline_begin_[f]; o < outline_begin_[f + 1]; ++o) {
+      const double s = nx * ox_[o] + ny * oy_[o];
+      if (o == outline_begin_[f] || s < lo) lo = s;
+      if (o == outline_begin_[f] || s > hi) hi = s;
+    }
+    const double side_area = (hi - lo) * draught_[f];
+    const double k_h = 0.5 * rho_ *
+                       (p_.drag_coefficient * side_area + p_.skin_friction_coefficient * area_[f]) *
+                       uh;
+    fb.x() += k_h * vr.x();
+    fb.y() += k_h * vr.y();
+  }
+  fb.z() += 0.5 * rho_ * p_.vertical_drag_coefficient * area_[f] * std::abs(vr.z()) * vr.z();
+  const core::Vec3 w = vec_at(angular_velocity, f);
+  const double r5 = std::pow(radius_[f], 5);
+  const double k_rp = 0.5 * rho_ * p_.vertical_drag_coefficient * (8.0 / 15.0) * r5;
+  const double k_y = 0.5 * rho_ * p_.skin_friction_coefficient * (2.0 * M_PI / 5.0) * r5;
+  mb.x() -= k_rp * std::abs(w.x()) * w.x();
+  mb.y() -= k_rp * std::abs(w.y()) * w.y();
+  mb.z() -= k_y * std::abs(w.z()) * w.z();
+}
+
+void FloeHydrodynamics::patch_kinematics(double t) const {
+  const std::size_t n = size();
+  const auto sp = [n](std::vector<double>& v) { return std::span<double>(v.data(), n); };
+  if (sea_) {
+    sea_->surface_patch(t, sp(px_), sp(py_), sp(pz_),
+                        {sp(peta_), sp(pex_), sp(pey_), sp(pu_), sp(pv_), sp(pw_), sp(pax_),
+                         sp(pay_), sp(paz_), sp(pjx_), sp(pjy_)});
+    return;
+  }
+  // Any other water: point queries, slopes and the a_z gradient by central differences over
+  // +-0.5 m (second-order accurate; only for WaterKinematics that are not a SeaState).
+  constexpr double h = 0.5;
+  for (std::size_t f = 0; f < n; ++f) {
+    const double x = px_[f], y = py_[f], z = pz_[f];
+    const double xs[5] = {x, x + h, x - h, x, x};
+    const double ys[5] = {y, y, y, y + h, y - h};
+    const double zs[5] = {z, z, z, z, z};
+    double e[5], u[5], v[5], w[5], ax[5], ay[5], az[5], p[5];
+    water_->elevation(t, xs, ys, e);
+    water_->kinematics(t, xs, ys, zs, u, v, w, ax, ay, az, p);
+    peta_[f] = e[0];
+    pex_[f] = (e[1] - e[2]) / (2.0 * h);
+    pey_[f] = (e[3] - e[4]) / (2.0 * h);
+    pu_[f] = u[0];
+    pv_[f] = v[0];
+    pw_[f] = w[0];
+    pax_[f] = ax[0];
+    pay_[f] = ay[0];
+    paz_[f] = az[0];
+    pjx_[f] = (az[1] - az[2]) / (2.0 * h);
+    pjy_[f] = (az[3] - az[4]) / (2.0 * h);
+  }
+}
+
+void FloeHydrodynamics::compute_local_plane(double t, std::span<const double> position,
+                                            std::span<const double> orientation,
+                                            std::span<const double> velocity,
+                                            std::span<const double> angular_velocity,
+                                            std::span<double> force_body,
+                                            std::span<double> moment_body) const {
+  const std::size_t n = size();
+  // 1. One kinematics batch at every floe's nominal centre of buoyancy.
+  for (std::size_t f = 0; f < n; ++f) {
+    const core::Vec3 b =
+        quat_at(orientation, f) * core::Vec3(0.0, 0.0, cob_z_[f]) + vec_at(position, f);
+    px_[f] = b.x();
+    py_[f] = b.y();
+    pz_[f] = b.z();
+  }
+  patch_kinematics(t);
+
+  const bool waves = p_.froude_krylov;
+  for (std::size_t f = 0; f < n; ++f) {
+    const core::Mat3 r = quat_at(orientation, f).toRotationMatrix();
+    const core::Mat3 rt = r.transpose();
+    const core::Vec3 c = vec_at(position, f);
+    // 2. The prism below the local tangent plane z = eta_c + s . (x - x_B) (calm level plane
+    // without wave pressure). Depth below it, s(r_b) = s0 + g . r_b in the body frame.
+    const double eta = waves ? peta_[f] : 0.0;
+    const double sx = waves ? pex_[f] : 0.0, sy = waves ? pey_[f] : 0.0;
+    const double s0 = eta + sx * (c.x() - px_[f]) + sy * (c.y() - py_[f]) - c.z();
+    const core::Vec3 g = rt * core::Vec3(sx, sy, -1.0);
+    const std::size_t o0 = outline_begin_[f], no = outline_begin_[f + 1] - o0;
+    const PrismBelowPlane wet = prism_below_plane(std::span<const double>(ox_.data() + o0, no),
+                                                  std::span<const double>(oy_.data() + o0, no),
+                                                  half_t_[f], s0, g, clip_x_, clip_y_);
+    // 3. Froude-Krylov of a small body in the linear pressure field grad p = -rho (a + g e_z):
+    // F = rho V (a + g e_z) (DNV-RP-C205 sec. 6.2.2; Newman 1977 sec. 4.16), acting at r_B.
+    const core::Vec3 a = waves ? core::Vec3(pax_[f], pay_[f], paz_[f]) : core::Vec3::Zero();
+    const core::Vec3 force = rho_ * wet.volume_m3 * (a + core::Vec3(0.0, 0.0, g_));
+    core::Vec3 fb = rt * force;
+    core::Vec3 mb = wet.centroid_m.cross(fb);
+    if (waves) {
+      // The vertical acceleration varies across the waterplane as J . r (body: R^T J), which
+      // gives the pitch/roll moment rho integral r x (0, 0, J . r) dV ~ rho V (<y J.r>, -<x J.r>)
+      // with the outline's second moments (the depth-decay term of the wave pitch moment).
+      const core::Vec3 jb = rt * core::Vec3(pjx_[f], pjy_[f], 0.0);
+      const double xj = jb.x() * rxx_[f] + jb.y() * rxy_[f];
+      const double yj = jb.x() * rxy_[f] + jb.y() * ryy_[f];
+      mb.x() += rho_ * wet.volume_m3 * yj;
+      mb.y() -= rho_ * wet.volume_m3 * xj;
+    }
+    // 4.-5. Diffraction and drag with the kinematics at B.
+    add_diffraction_and_drag(f, rt, core::Vec3(pu_[f], pv_[f], pw_[f]),
+                             core::Vec3(pax_[f], pay_[f], paz_[f]), velocity, angular_velocity, fb,
+                             mb);
     for (int d = 0; d < 3; ++d) {
       force_body[3 * f + d] = fb[d];
       moment_body[3 * f + d] = mb[d];

@@ -19,9 +19,26 @@
 //   M_x = -0.5 rho C_dz |p| p integral |y|^3 dA = -0.5 rho C_dz (8/15) R^5 |p| p,
 // and yaw the skin friction integrated over the disc, M_z = -0.5 rho C_f (2 pi / 5) R^5 |r| r.
 //
-// Batch evaluation: all floes' mesh vertices go to one WaterKinematics::elevation() call and all
-// quadrature points plus the floe centres to one kinematics() call. Workspaces are allocated once;
-// compute() allocates nothing.
+// Two models of F_p (hydro_model, docs/floes.md):
+//   panel (default): the pressure integral above over the clipped panel mesh, kinematics at every
+//     quadrature point;
+//   local_plane (small floes, kL << 1): per floe one batch of kinematics at the nominal centre of
+//     buoyancy B (SeaState::surface_patch): elevation eta_c and slope s of the surface above it,
+//     the water acceleration a and the gradient J of a_z. The prism is clipped by the tangent plane
+//     z = eta_c + s . (x - x_c) (exact volume V and centroid r_B, hydro/prism_below_plane.hpp) and
+//       F = rho V (a + g e_z),   M = r_B x F + rho V (<y dJ>, -<x dJ>, 0),
+//     the Froude-Krylov force of a small body in the linear pressure field grad p = -rho (a + g
+//     e_z) (Morison inertia, DNV-RP-C205 sec. 6.2.2 eq. 6.3; Newman 1977 sec. 4.16), the last term
+//     the moment of the variation a_z + J . r over the waterplane (second moments of the outline).
+//     Against the pressure integral the errors are O((kL)^2) from the curvature of the surface
+//     over the floe (sinc(kL/2) = 1 - (kL)^2/24) and O((kd)^2) from the depth decay over the
+//     draught; in calm water it is exact.
+// The diffraction and drag terms are the same in both models (local_plane takes the water
+// velocity and acceleration at B instead of the centre of mass).
+//
+// Batch evaluation (panel): all floes' mesh vertices go to one WaterKinematics::elevation() call
+// and all quadrature points plus the floe centres to one kinematics() call. Workspaces are
+// allocated once; compute() allocates nothing.
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -35,9 +52,14 @@
 
 namespace icesim::hydro {
 
+class SeaState;
+
+enum class FloeHydroModel { panel, local_plane };
+
 struct FloeHydroParams {
-  double drag_coefficient = 1.0;              // drag_coefficient: C_d, sides, horizontal flow
-  double vertical_drag_coefficient = 1.0;     // vertical_drag_coefficient: C_dz, bottom
+  FloeHydroModel model = FloeHydroModel::panel;  // hydro_model: panel | local_plane
+  double drag_coefficient = 1.0;                 // drag_coefficient: C_d, sides, horizontal flow
+  double vertical_drag_coefficient = 1.0;        // vertical_drag_coefficient: C_dz, bottom
   double skin_friction_coefficient = 0.0055;  // skin_friction_coefficient: C_f, bottom, horizontal
   double panel_size_m = 2.0;  // panel_size: longest panel edge after refinement (0: mesh as is)
   bool froude_krylov = true;  // wave_pressure: dynamic pressure p_dyn (false: hydrostatics only)
@@ -75,12 +97,31 @@ class FloeHydrodynamics {
   double waterplane_area_m2(std::size_t i) const { return area_[i]; }
   double draught_m(std::size_t i) const { return draught_[i]; }  // free-floating
   const core::TriangleMesh& panel_mesh(std::size_t i) const { return meshes_[i]; }
-  std::size_t panel_count() const { return tri_a_.size(); }
+  std::size_t panel_count() const { return tri_a_.size(); }  // 0 with local_plane
   const FloeHydroParams& params() const { return p_; }
   const core::WaterKinematics& water() const { return *water_; }
 
  private:
+  void compute_panel(double t, std::span<const double> position,
+                     std::span<const double> orientation, std::span<const double> velocity,
+                     std::span<const double> angular_velocity, std::span<double> force_body,
+                     std::span<double> moment_body) const;
+  void compute_local_plane(double t, std::span<const double> position,
+                           std::span<const double> orientation, std::span<const double> velocity,
+                           std::span<const double> angular_velocity, std::span<double> force_body,
+                           std::span<double> moment_body) const;
+  // Surface patch kinematics at the points px_, py_, pz_ (SeaState's batch, or point queries of
+  // any other WaterKinematics).
+  void patch_kinematics(double t) const;
+  // Adds diffraction and Morison drag to the body-frame wrench of floe f; ub, ab: water velocity
+  // and acceleration (global) at the floe's reference point.
+  void add_diffraction_and_drag(std::size_t f, const core::Mat3& rt, const core::Vec3& ub,
+                                const core::Vec3& ab, std::span<const double> velocity,
+                                std::span<const double> angular_velocity, core::Vec3& fb,
+                                core::Vec3& mb) const;
+
   const core::WaterKinematics* water_;
+  const SeaState* sea_ = nullptr;  // the same water when it is a SeaState
   FloeHydroParams p_;
   double rho_ = 0.0, g_ = 0.0;
 
@@ -99,6 +140,14 @@ class FloeHydrodynamics {
   mutable std::vector<double> qx_, qy_, qz_, qwx_, qwy_, qwz_;
   mutable std::vector<std::size_t> qbegin_;  // per floe: first quadrature point (N + 1)
   mutable std::vector<double> ku_, kv_, kw_, kax_, kay_, kaz_, kp_;
+
+  // local_plane: per floe the half thickness, the nominal centre of buoyancy height (body z) and
+  // the outline's centroidal second moments per unit area (<x^2>, <xy>, <y^2>).
+  std::vector<double> half_t_, cob_z_, rxx_, rxy_, ryy_;
+  std::size_t max_outline_ = 0;
+  mutable std::vector<double> px_, py_, pz_, peta_, pex_, pey_, pu_, pv_, pw_, pax_, pay_, paz_,
+      pjx_, pjy_;
+  mutable std::vector<double> clip_x_, clip_y_;
 };
 
 }  // namespace icesim::hydro

@@ -204,3 +204,111 @@ PointKinematics SeaState::kinematics_at(double t, const core::Vec3& point) const
 }
 
 }  // namespace icesim::hydro
+
+namespace icesim::hydro {
+
+void SeaState::surface_patch(double t, std::span<const double> x, std::span<const double> y,
+                             std::span<const double> z, const PatchKinematics& out) const {
+  const std::size_t m = x.size();
+  for (const std::span<double>* s : {&out.eta, &out.eta_x, &out.eta_y, &out.u, &out.v, &out.w,
+                                     &out.ax, &out.ay, &out.az, &out.daz_dx, &out.daz_dy})
+    if (s->size() != m)
+      throw core::RunError("SeaState::surface_patch: point and output spans differ in length");
+  if (y.size() != m || z.size() != m)
+    throw core::RunError("SeaState::surface_patch: point and output spans differ in length");
+  if (std::isinf(env_.depth_m))
+    surface_patch_chunks<true>(t, x, y, z, out);
+  else
+    surface_patch_chunks<false>(t, x, y, z, out);
+}
+
+// Same formulas and stretching as kinematics_chunks (Airy; DNV-RP-C205 Table 3-1), plus
+//   d eta / dx = -sum a k_x sin psi,   d a_z / dx = sum a omega^2 (sinh../sinh kh) k_x sin psi,
+// with the cos/sin of each component computed once: the first pass (elevation and slope) keeps
+// them in a per-thread cache that the second pass (kinematics at the stretched depth) reads.
+template <bool Deep>
+void SeaState::surface_patch_chunks(double t, std::span<const double> x, std::span<const double> y,
+                                    std::span<const double> z, const PatchKinematics& out) const {
+  constexpr std::size_t chunk_points = 64;
+  const double h = env_.depth_m;
+  const bool wheeler = env_.stretching == Stretching::wheeler;
+  const std::size_t n = a_.size();
+  const std::size_t m = x.size();
+  const core::Vec3& cur = env_.current_m_s;
+  thread_local std::vector<double> cache;
+  if (cache.size() < 2 * n * chunk_points) cache.resize(2 * n * chunk_points);
+  double* cc = cache.data();
+  double* cs = cache.data() + n * chunk_points;
+  std::array<double, chunk_points> eta{}, ex{}, ey{}, ze{}, su{}, sv{}, sw{}, sax{}, say{}, saz{},
+      sdx{}, sdy{};
+
+  for (std::size_t p0 = 0; p0 < m; p0 += chunk_points) {
+    const std::size_t q = std::min(chunk_points, m - p0);
+    const double* xp = x.data() + p0;
+    const double* yp = y.data() + p0;
+    for (std::size_t j = 0; j < q; ++j) eta[j] = ex[j] = ey[j] = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double kx = kx_[i], ky = ky_[i], ph = phase_[i] - omega_[i] * t, a = a_[i];
+      double* ci = cc + i * chunk_points;
+      double* si = cs + i * chunk_points;
+      for (std::size_t j = 0; j < q; ++j) {
+        const double psi = kx * xp[j] + ky * yp[j] + ph;
+        const double c = std::cos(psi), sn = std::sin(psi);
+        ci[j] = c;
+        si[j] = sn;
+        eta[j] += a * c;  // Airy eta
+        ex[j] -= a * kx * sn;
+        ey[j] -= a * ky * sn;
+      }
+    }
+    for (std::size_t j = 0; j < q; ++j) {
+      const double zb = Deep ? z[p0 + j] : std::max(z[p0 + j], -h);  // below the bed: the bed
+      const double zp = std::min(zb, eta[j]);  // above the surface: the surface values
+      if (wheeler)                             // Wheeler (1970), as kinematics_chunks
+        ze[j] = Deep ? zp - eta[j] : (h + eta[j] > 0.0 ? h * (zp - eta[j]) / (h + eta[j]) : -h);
+      else
+        ze[j] = zp;
+      su[j] = sv[j] = sw[j] = sax[j] = say[j] = saz[j] = sdx[j] = sdy[j] = 0.0;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const double kx = kx_[i], ky = ky_[i], k = k_[i];
+      const double aw = a_omega_[i], aw2 = a_omega2_[i];
+      const double is = inv_sinh_[i], cd = cos_dir_[i], sd = sin_dir_[i];
+      const double* ci = cc + i * chunk_points;
+      const double* si = cs + i * chunk_points;
+      for (std::size_t j = 0; j < q; ++j) {
+        const double c = ci[j], sn = si[j];
+        const double ep = std::exp(k * ze[j]);
+        const double em = Deep ? 0.0 : std::exp(-k * (ze[j] + 2.0 * h));
+        const double ch = (ep + em) * is;  // cosh k(z+h) / sinh kh
+        const double sh = (ep - em) * is;  // sinh k(z+h) / sinh kh
+        const double uh = aw * ch * c;
+        const double ah = aw2 * ch * sn;
+        const double vs = aw2 * sh * sn;
+        su[j] += uh * cd;
+        sv[j] += uh * sd;
+        sw[j] += aw * sh * sn;
+        sax[j] += ah * cd;
+        say[j] += ah * sd;
+        saz[j] -= aw2 * sh * c;
+        sdx[j] += vs * kx;
+        sdy[j] += vs * ky;
+      }
+    }
+    for (std::size_t j = 0; j < q; ++j) {
+      out.eta[p0 + j] = eta[j];
+      out.eta_x[p0 + j] = ex[j];
+      out.eta_y[p0 + j] = ey[j];
+      out.u[p0 + j] = su[j] + cur.x();
+      out.v[p0 + j] = sv[j] + cur.y();
+      out.w[p0 + j] = sw[j] + cur.z();
+      out.ax[p0 + j] = sax[j];
+      out.ay[p0 + j] = say[j];
+      out.az[p0 + j] = saz[j];
+      out.daz_dx[p0 + j] = sdx[j];
+      out.daz_dy[p0 + j] = sdy[j];
+    }
+  }
+}
+
+}  // namespace icesim::hydro

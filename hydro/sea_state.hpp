@@ -44,6 +44,13 @@ struct SeaEnvironment {
   void validate() const;  // throws core::InputError naming the key
 };
 
+// Outputs of SeaState::surface_patch, one entry per point.
+struct PatchKinematics {
+  std::span<double> eta, eta_x, eta_y;    // elevation and its gradient at (x, y)
+  std::span<double> u, v, w, ax, ay, az;  // at (x, y, z), stretched as kinematics()
+  std::span<double> daz_dx, daz_dy;       // horizontal gradient of az at the same point
+};
+
 // Water kinematics at one point (the single-point form of SeaState::kinematics).
 struct PointKinematics {
   core::Vec3 velocity_m_s = core::Vec3::Zero();
@@ -75,6 +82,13 @@ class SeaState final : public core::WaterKinematics {
   core::Vec3 current() const override { return env_.current_m_s; }
 
   PointKinematics kinematics_at(double t, const core::Vec3& point) const;
+  // The small-floe batch (hydro/floe_hydrodynamics, model local_plane): per point the surface
+  // elevation and slope above it and the velocity, acceleration and vertical-acceleration gradient
+  // at it, from one cos/sin pair per component and point (cached between the elevation pass that
+  // stretching needs and the kinematics pass). Allocates only when a thread first needs a larger
+  // cache.
+  void surface_patch(double t, std::span<const double> x, std::span<const double> y,
+                     std::span<const double> z, const PatchKinematics& out) const;
   const WaveComponents& components() const { return components_; }
   Stretching stretching() const { return env_.stretching; }
 
@@ -86,6 +100,10 @@ class SeaState final : public core::WaterKinematics {
                          std::span<const double> z, std::span<double> u, std::span<double> v,
                          std::span<double> w, std::span<double> ax, std::span<double> ay,
                          std::span<double> az, std::span<double> p_dyn) const;
+
+  template <bool Deep>
+  void surface_patch_chunks(double t, std::span<const double> x, std::span<const double> y,
+                            std::span<const double> z, const PatchKinematics& out) const;
 
   SeaEnvironment env_;
   WaveComponents components_;

@@ -76,6 +76,9 @@ IceFieldParams IceFieldParams::read(const core::ParamReader& r, const core::Buil
   h.skin_friction_coefficient =
       r.non_negative("skin_friction_coefficient", h.skin_friction_coefficient);
   h.panel_size_m = r.non_negative("panel_size", h.panel_size_m);
+  h.model = r.choice("hydro_model", {"panel", "local_plane"}, "panel") == "local_plane"
+                ? hydro::FloeHydroModel::local_plane
+                : hydro::FloeHydroModel::panel;
   h.froude_krylov = r.boolean("wave_pressure", h.froude_krylov);
   h.diffraction = r.boolean("diffraction", h.diffraction);
   if (const auto am = r.optional_child("added_mass")) {
