@@ -1,0 +1,217 @@
+// The ice-field block with the small-floe ("local plane") hydrodynamics: calm-water heave period,
+// energy conservation, and the heave RAO in long waves against the panel model and against 1.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "core/integrator.hpp"
+#include "core/system.hpp"
+#include "hydro/sea_state.hpp"
+#include "ice/ice_field_block.hpp"
+#include "verification/box_floe.hpp"
+
+namespace icesim {
+namespace {
+
+using core::Vec2;
+using core::Vec3;
+
+ice::FloeField box_field(const verification::BoxFloe& b) {
+  const double hl = 0.5 * b.length_m, hw = 0.5 * b.width_m;
+  ice::FloeField f;
+  f.add_floe(std::vector<Vec2>{{-hl, -hw}, {hl, -hw}, {hl, hw}, {-hl, hw}}, b.thickness_m);
+  return f;
+}
+
+hydro::SeaEnvironment environment(const verification::BoxFloe& b) {
+  hydro::SeaEnvironment env;
+  env.density_kg_m3 = b.water_density_kg_m3;
+  env.gravity_m_s2 = b.gravity_m_s2;
+  env.stretching = hydro::Stretching::none;
+  return env;
+}
+
+std::shared_ptr<const core::WaterKinematics> regular_wave(const verification::BoxFloe& b,
+                                                          double amplitude_m, double wavelength_m) {
+  hydro::WaveComponents c;
+  const double k = 2.0 * M_PI / wavelength_m;
+  c.amplitude_m = {amplitude_m};
+  c.k_rad_m = {k};
+  c.omega_rad_s = {std::sqrt(b.gravity_m_s2 * k)};
+  c.direction_rad = {0.0};
+  c.phase_rad = {0.0};
+  return std::make_shared<hydro::SeaState>(c, environment(b));
+}
+
+ice::IceFieldParams undamped(const verification::BoxFloe& b, hydro::FloeHydroModel model) {
+  ice::IceFieldParams p;
+  p.density_kg_m3 = b.ice_density_kg_m3;
+  p.hydro.drag_coefficient = p.hydro.vertical_drag_coefficient = p.hydro.skin_friction_coefficient =
+      0.0;
+  p.hydro.panel_size_m = 0.5;
+  p.hydro.model = model;
+  return p;
+}
+
+struct Sim {
+  core::System system;
+  ice::IceFieldBlock* block = nullptr;
+  std::vector<double> x;
+  std::unique_ptr<core::Integrator> integrator;
+  double t = 0.0;
+
+  Sim(const ice::FloeField& field, const ice::IceFieldParams& p,
+      std::shared_ptr<const core::WaterKinematics> water, double dt) {
+    auto b = std::make_unique<ice::IceFieldBlock>("ice", field, p, std::move(water));
+    block = b.get();
+    system.add(std::move(b));
+    system.finalize();
+    x.resize(system.state_size());
+    system.initial_state(x);
+    core::IntegratorSettings s;
+    s.method = "rk4";
+    s.step_s = dt;
+    integrator = std::make_unique<core::Integrator>(system, s);
+  }
+  void start() { integrator->start(t, x); }
+  void step() { t = integrator->step(1e300, x); }
+  core::ConstStateView view() const { return core::ConstStateView(x, block->state_segments()); }
+  std::span<double> segment(core::StateId id) {
+    return core::StateView(x, block->state_segments())[id];
+  }
+  double z() const { return view()[block->position_id()][2]; }
+};
+
+TEST(IceFieldLocalPlane, HeavePeriodAndEnergyInCalmWater) {
+  const verification::BoxFloe b;
+  const auto calm = std::make_shared<hydro::SeaState>(environment(b));
+  const ice::IceFieldParams p = undamped(b, hydro::FloeHydroModel::local_plane);
+  // Heave period: C33 = rho g A_wp is exact for the wall-sided box.
+  {
+    const double a33 = ice::IceFieldBlock("probe", box_field(b), p, calm)
+                           .hydrodynamics()
+                           .added_mass(0)
+                           .translation_kg.z();
+    const double period = b.heave_period_s(a33);
+    Sim sim(box_field(b), p, calm, period / 200.0);
+    const double z_eq = sim.z();
+    EXPECT_NEAR(0.5 * b.thickness_m - z_eq, b.draught_m(), 1e-12);
+    sim.segment(sim.block->position_id())[2] += 0.01;
+    sim.start();
+    std::vector<double> up;
+    double prev = sim.z() - z_eq, prev_t = 0.0;
+    while (sim.t < 3.6 * period) {
+      sim.step();
+      const double cur = sim.z() - z_eq;
+      if (prev < 0.0 && cur >= 0.0)
+        up.push_back(prev_t + (sim.t - prev_t) * (-prev) / (cur - prev));
+      prev = cur;
+      prev_t = sim.t;
+    }
+    ASSERT_GE(up.size(), 3u);
+    const double measured = (up.back() - up.front()) / double(up.size() - 1);
+    // RK4 at T/200 (phase error ~ (w dt)^4 / 120 ~ 2e-7) and the crossing interpolation (~1e-5).
+    std::printf("local plane heave period: %.9g s, analytic %.9g s\n", measured, period);
+    EXPECT_NEAR(measured / period, 1.0, 1e-4);
+  }
+  // Energy: the prism clip is exact in calm water, so the hydrostatic force is the gradient of
+  // the potential and only RK4's O(dt^4) error remains (as the panel model's test).
+  Sim sim(box_field(b), p, calm, 0.002);
+  const double e_eq = sim.block->calm_potential_energy_j(sim.view(), 0);
+  sim.segment(sim.block->position_id())[2] -= 0.015;
+  const core::Quat q(Eigen::AngleAxisd(1.5 * M_PI / 180.0, Vec3::UnitY()));
+  auto qs = sim.segment(sim.block->orientation_id());
+  qs[0] = q.w();
+  qs[1] = q.x();
+  qs[2] = q.y();
+  qs[3] = q.z();
+  sim.segment(sim.block->angular_velocity_id())[0] = 0.02;
+  const auto energy = [&] {
+    return sim.block->kinetic_energy_j(sim.view(), 0) +
+           sim.block->calm_potential_energy_j(sim.view(), 0) - e_eq;
+  };
+  const double e0 = energy();
+  sim.start();
+  double worst = 0.0, max_ke = 0.0;
+  while (sim.t < 10.0) {
+    sim.step();
+    worst = std::max(worst, std::abs(energy() - e0));
+    max_ke = std::max(max_ke, sim.block->kinetic_energy_j(sim.view(), 0));
+  }
+  std::printf("local plane energy: E0 = %.6g J, worst |E - E0| / E0 = %.3g\n", e0, worst / e0);
+  EXPECT_GT(max_ke, 0.5 * e0);
+  EXPECT_LT(worst, 1e-6 * e0);
+}
+
+// Least-squares amplitudes of y(t) = c0 + sum_j (a_j cos w_j t + b_j sin w_j t).
+Eigen::VectorXd fit(const std::vector<double>& t, const std::vector<double>& y,
+                    const std::vector<double>& omegas) {
+  Eigen::MatrixXd a(t.size(), 1 + 2 * omegas.size());
+  Eigen::VectorXd r(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    a(i, 0) = 1.0;
+    for (std::size_t j = 0; j < omegas.size(); ++j) {
+      a(i, 1 + 2 * j) = std::cos(omegas[j] * t[i]);
+      a(i, 2 + 2 * j) = std::sin(omegas[j] * t[i]);
+    }
+    r[i] = y[i];
+  }
+  return a.colPivHouseholderQr().solve(r);
+}
+
+// Heave RAO |z| / a at the wave frequency, released from rest with the forced surge velocity
+// (measured in a first pass, as tests/ice/test_ice_field_block.cpp explains).
+double heave_rao(const verification::BoxFloe& b, const ice::IceFieldParams& p, double amplitude,
+                 double wavelength, double t_end, double dt) {
+  const auto sea = regular_wave(b, amplitude, wavelength);
+  const double a33 = ice::IceFieldBlock("probe", box_field(b), p, sea)
+                         .hydrodynamics()
+                         .added_mass(0)
+                         .translation_kg.z();
+  const double omega = std::sqrt(b.gravity_m_s2 * 2.0 * M_PI / wavelength);
+  const double omega_n = 2.0 * M_PI / b.heave_period_s(a33);
+  double u0 = 0.0;
+  std::vector<double> t, z;
+  for (int pass = 0; pass < 2; ++pass) {
+    Sim sim(box_field(b), p, sea, dt);
+    sim.segment(sim.block->velocity_id())[0] = u0;
+    sim.start();
+    t.clear();
+    z.clear();
+    while (sim.t < t_end) {
+      sim.step();
+      t.push_back(sim.t);
+      z.push_back(sim.z());
+    }
+    u0 -= sim.view()[sim.block->position_id()][0] / sim.t;
+  }
+  const Eigen::VectorXd c = fit(t, z, {omega, omega_n});
+  return std::hypot(c[1], c[2]) / amplitude;
+}
+
+TEST(IceFieldLocalPlane, LongWaveHeaveRaoMatchesThePanelModelAndTendsToOne) {
+  const verification::BoxFloe b;
+  const double a = 0.02;
+  for (const double ratio : {20.0, 60.0}) {  // kL = 0.31 and 0.105
+    const double lambda = ratio * b.length_m, kl = 2.0 * M_PI / ratio;
+    const double panel =
+        heave_rao(b, undamped(b, hydro::FloeHydroModel::panel), a, lambda, 30.0, 0.02);
+    const double local =
+        heave_rao(b, undamped(b, hydro::FloeHydroModel::local_plane), a, lambda, 30.0, 0.02);
+    std::printf("lambda = %g L (kL = %.3f): heave RAO local plane %.5f, panel %.5f\n", ratio, kl,
+                local, panel);
+    // The excitation differs by O((kL)^2) (FloeLocalPlane.LongWaveForces...: below (kL)^2/10),
+    // and well below resonance the RAO follows the excitation; the fit leaks ~1e-3.
+    EXPECT_NEAR(local / panel, 1.0, kl * kl / 10.0 + 2e-3) << "lambda/L = " << ratio;
+    // Long waves: the floe follows the surface, RAO -> 1 as (omega / omega_n)^2 -> 0 (here the
+    // RAO differs from 1 by ~ (omega/omega_n)^2 (1 - ...) < 2 % at 20 L, < 1 % at 60 L).
+    EXPECT_NEAR(local, 1.0, ratio < 30.0 ? 0.02 : 0.01) << "lambda/L = " << ratio;
+  }
+}
+
+}  // namespace
+}  // namespace icesim
