@@ -1,5 +1,6 @@
 #include "core/block.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace icesim::core {
@@ -75,6 +76,10 @@ OutputId Block::declare_output(std::string name, PortType type, std::string unit
   p.offset = output_width();
   outputs_.push_back(std::move(p));
   return OutputId{outputs_.size() - 1};
+}
+
+void Block::implicit_derivatives(double, ConstStateView, StateView dx) const {
+  std::fill(dx.all().begin(), dx.all().end(), 0.0);
 }
 
 }  // namespace icesim::core

@@ -186,6 +186,19 @@ class Block {
   // Where a stable_step_limit comes from, for the message that refuses a too-large step.
   virtual std::string stable_step_reason() const { return ""; }
 
+  // IMEX methods (imex_*, docs/integrators.md). A block may name a stiff part of derivatives()
+  // that these methods treat implicitly; the System gives the integrator derivatives() minus
+  // that part as the explicit part, so no term can be counted twice. The implicit part must be
+  // a function of (t, x) of the block's own states only (no inputs: the Newton Jacobian is taken
+  // over the block's states) and must write every entry of dx (zero where it has no part).
+  virtual bool has_implicit_part() const { return false; }
+  virtual void implicit_derivatives(double t, ConstStateView x, StateView dx) const;
+  // Half-bandwidth of the implicit part's Jacobian in the block's state vector (0: diagonal).
+  virtual std::size_t implicit_bandwidth() const { return 0; }
+  // The largest stable fixed step of the explicit part alone (what limits an IMEX step).
+  virtual double explicit_part_step_limit() const { return stable_step_limit(); }
+  virtual std::string explicit_part_step_reason() const { return stable_step_reason(); }
+
   // Lets StateBuffer changes of size reach the block's segment table (System only).
   void resize_segments(const std::vector<std::size_t>& sizes);
 

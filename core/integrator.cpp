@@ -4,7 +4,9 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_band.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <algorithm>
@@ -19,9 +21,11 @@ namespace icesim::core {
 
 namespace {
 
-const std::vector<std::string> kFixed = {"euler", "heun", "rk3", "rk4"};
-const std::vector<std::string> kAll = {"euler",   "heun",      "rk3",       "rk4",        "dopri5",
-                                       "verner6", "fehlberg8", "cvode_bdf", "cvode_adams"};
+const std::vector<std::string> kFixed = {"euler", "heun",        "rk3",
+                                         "rk4",   "imex_ark324", "imex_ark436"};
+const std::vector<std::string> kAll = {"euler",       "heun",        "rk3",        "rk4",
+                                       "dopri5",      "verner6",     "fehlberg8",  "cvode_bdf",
+                                       "cvode_adams", "imex_ark324", "imex_ark436"};
 
 std::string at_time(double t) {
   std::ostringstream s;
@@ -34,6 +38,8 @@ std::string at_time(double t) {
 
 const std::vector<std::string>& integrator_methods() { return kAll; }
 
+bool IntegratorSettings::imex() const { return method.rfind("imex_", 0) == 0; }
+
 bool IntegratorSettings::fixed_step() const {
   return std::find(kFixed.begin(), kFixed.end(), method) != kFixed.end();
 }
@@ -43,6 +49,8 @@ int IntegratorSettings::order() const {
   if (method == "heun") return 2;
   if (method == "rk3") return 3;
   if (method == "rk4") return 4;
+  if (method == "imex_ark324") return 3;
+  if (method == "imex_ark436") return 4;
   if (method == "dopri5") return 5;
   if (method == "verner6") return 6;
   if (method == "fehlberg8") return 8;
@@ -71,7 +79,7 @@ struct Integrator::Impl {
       long nfi = 0;
       ARKStepGetNumRhsEvals(erk, &nfe, &nfi);
       prior_steps += n;
-      prior_rhs += nfe;
+      prior_rhs += nfe + nfi;
       ARKStepFree(&erk);
     }
     if (cvode) {
@@ -169,6 +177,36 @@ int Integrator::rhs_callback(double t, N_Vector yv, N_Vector dv, void* user) {
   }
 }
 
+int Integrator::explicit_callback(double t, N_Vector yv, N_Vector dv, void* user) {
+  auto* self = static_cast<Integrator*>(user);
+  Impl& m = *self->impl_;
+  try {
+    double h = self->settings_.step_s;
+    ARKStepGetCurrentStep(m.erk, &h);
+    const std::span<const double> x(nvector_data(yv), m.size);
+    const std::span<double> dx(nvector_data(dv), m.size);
+    self->system_.evaluate_explicit(t, m.t, h, x, dx);
+    return 0;
+  } catch (...) {
+    m.error = std::current_exception();
+    return -1;
+  }
+}
+
+int Integrator::implicit_callback(double t, N_Vector yv, N_Vector dv, void* user) {
+  auto* self = static_cast<Integrator*>(user);
+  Impl& m = *self->impl_;
+  try {
+    const std::span<const double> x(nvector_data(yv), m.size);
+    const std::span<double> dx(nvector_data(dv), m.size);
+    self->system_.evaluate_implicit(t, x, dx);
+    return 0;
+  } catch (...) {
+    m.error = std::current_exception();
+    return -1;
+  }
+}
+
 void Integrator::start(double t, const std::vector<double>& x) {
   Impl& m = *impl_;
   const bool same_size = m.y && m.size == x.size();
@@ -215,6 +253,39 @@ void Integrator::start(double t, const std::vector<double>& x) {
     m.ls = SUNLinSol_Dense(m.y, m.jac, m.ctx);
     check_ptr(m.ls, "SUNLinSol_Dense");
     check_cvode(CVodeSetLinearSolver(m.cvode, m.ls, m.jac), "CVodeSetLinearSolver", t);
+    return;
+  }
+
+  if (settings_.imex()) {
+    m.erk = ARKStepCreate(&Integrator::explicit_callback, &Integrator::implicit_callback, t, m.y,
+                          m.ctx);
+    check_ptr(m.erk, "ARKStepCreate");
+    check_arkode(ARKStepSetErrHandlerFn(m.erk, capture_error, nullptr), "ARKStepSetErrHandlerFn",
+                 t);
+    check_arkode(ARKStepSetUserData(m.erk, this), "ARKStepSetUserData", t);
+    // Kennedy & Carpenter 2003 ARK3(2)4L[2]SA / ARK4(3)6L[2]SA pairs (SUNDIALS 6.4 tables).
+    const bool four = method == "imex_ark436";
+    check_arkode(ARKStepSetTableNum(
+                     m.erk, four ? ARKODE_ARK436L2SA_DIRK_6_3_4 : ARKODE_ARK324L2SA_DIRK_4_2_3,
+                     four ? ARKODE_ARK436L2SA_ERK_6_3_4 : ARKODE_ARK324L2SA_ERK_4_2_3),
+                 "ARKStepSetTableNum", t);
+    // Newton on the implicit stages with a band matrix: states no block treats implicitly have
+    // zero implicit derivatives, so their rows are identity; the band Jacobian comes from
+    // ARKODE's difference quotients (mu + ml + 1 implicit evaluations per Jacobian).
+    const auto n = static_cast<sunindextype>(m.size);
+    const auto bw = static_cast<sunindextype>(
+        std::min<std::size_t>(system_.implicit_bandwidth(), m.size > 0 ? m.size - 1 : 0));
+    m.jac = SUNBandMatrix(n, bw, bw, m.ctx);
+    check_ptr(m.jac, "SUNBandMatrix");
+    m.ls = SUNLinSol_Band(m.y, m.jac, m.ctx);
+    check_ptr(m.ls, "SUNLinSol_Band");
+    check_arkode(ARKStepSetLinearSolver(m.erk, m.ls, m.jac), "ARKStepSetLinearSolver", t);
+    check_arkode(ARKStepSetMaxNumSteps(m.erk, 100000000), "ARKStepSetMaxNumSteps", t);
+    check_arkode(ARKStepSetFixedStep(m.erk, settings_.step_s), "ARKStepSetFixedStep", t);
+    // Tolerances set the Newton iteration's convergence test (a WRMS norm of the correction).
+    check_arkode(
+        ARKStepSStolerances(m.erk, settings_.relative_tolerance, settings_.absolute_tolerance),
+        "ARKStepSStolerances", t);
     return;
   }
 
@@ -281,6 +352,7 @@ IntegratorStats Integrator::stats() const {
     ARKStepGetNumSteps(m.erk, &n);
     long nfi = 0;
     ARKStepGetNumRhsEvals(m.erk, &nfe, &nfi);
+    nfe += nfi;
   } else if (m.cvode) {
     CVodeGetNumSteps(m.cvode, &n);
     CVodeGetNumRhsEvals(m.cvode, &nfe);

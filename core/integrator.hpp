@@ -10,6 +10,10 @@
 // SUNDIALS 6.7.0), which turned Heun into a lagged one-evaluation method and classic RK4 into a
 // third-order one (measured: tests/core/test_integrator.cpp, docs/integrators.md).
 //   adaptive implicit (CVODE):                      cvode_bdf (stiff), cvode_adams
+//   fixed-step IMEX (ARKStep additive Runge-Kutta, Kennedy & Carpenter 2003):
+//     imex_ark324 (order 3), imex_ark436 (order 4). The blocks' implicit parts
+//     (Block::implicit_derivatives) are solved by Newton with a band matrix of the system's
+//     implicit bandwidth and a difference-quotient band Jacobian; the rest is explicit.
 #include <exception>
 #include <memory>
 #include <string>
@@ -29,6 +33,7 @@ struct IntegratorSettings {
   double max_step_s = 0.0;  // adaptive: largest step (0: no limit)
 
   bool fixed_step() const;
+  bool imex() const;  // an imex_* method: fixed step limited by the explicit parts only
   int order() const;  // theoretical order of the method
 };
 
@@ -58,6 +63,8 @@ class Integrator {
  private:
   struct Impl;
   static int rhs_callback(double t, _generic_N_Vector* y, _generic_N_Vector* ydot, void* user);
+  static int explicit_callback(double t, _generic_N_Vector* y, _generic_N_Vector* ydot, void* user);
+  static int implicit_callback(double t, _generic_N_Vector* y, _generic_N_Vector* ydot, void* user);
 
   System& system_;
   IntegratorSettings settings_;

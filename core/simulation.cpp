@@ -41,7 +41,7 @@ void check_finite(const System& system, const std::vector<double>& x, double t) 
 void check_stable_step(const System& system, const IntegratorSettings& s) {
   if (!s.fixed_step()) return;
   std::string reason;
-  const double limit = system.stable_step_limit(&reason);
+  const double limit = system.stable_step_limit(&reason, s.imex());
   if (s.step_s > limit)
     throw InputError("simulation.integrator.step: " + fmt(s.step_s) +
                      " s exceeds the stable step limit " + fmt(limit) + " s (" + reason +

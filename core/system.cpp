@@ -284,16 +284,59 @@ EventResult System::after_step(double t, double step_start, double step_size,
   return total;
 }
 
-double System::stable_step_limit(std::string* reason) const {
+double System::stable_step_limit(std::string* reason, bool explicit_part_only) const {
   double limit = std::numeric_limits<double>::infinity();
   for (const auto& b : blocks_) {
-    const double l = b->stable_step_limit();
+    const double l = explicit_part_only ? b->explicit_part_step_limit() : b->stable_step_limit();
     if (l < limit) {
       limit = l;
-      if (reason) *reason = b->name() + ": " + b->stable_step_reason();
+      if (reason)
+        *reason = b->name() + ": " +
+                  (explicit_part_only ? b->explicit_part_step_reason() : b->stable_step_reason());
     }
   }
   return limit;
+}
+
+bool System::has_implicit_part() const {
+  return std::any_of(blocks_.begin(), blocks_.end(),
+                     [](const auto& b) { return b->has_implicit_part(); });
+}
+
+std::size_t System::implicit_bandwidth() const {
+  std::size_t w = 0;
+  for (const auto& b : blocks_)
+    if (b->has_implicit_part()) w = std::max(w, b->implicit_bandwidth());
+  return w;
+}
+
+void System::evaluate_implicit(double t, std::span<const double> x, std::span<double> dx) const {
+  for (std::size_t i = 0; i < blocks_.size(); ++i) {
+    const Block& b = *blocks_[i];
+    const std::size_t o = state_offsets_[i];
+    auto d = dx.subspan(o, b.state_size());
+    if (!b.has_implicit_part()) {
+      std::fill(d.begin(), d.end(), 0.0);
+      continue;
+    }
+    b.implicit_derivatives(t, ConstStateView(x.subspan(o, b.state_size()), b.state_segments()),
+                           StateView(d, b.state_segments()));
+  }
+}
+
+void System::evaluate_explicit(double t, double step_start, double step_size,
+                               std::span<const double> x, std::span<double> dx) {
+  evaluate(t, step_start, step_size, x, dx);
+  implicit_scratch_.resize(state_size_);
+  for (std::size_t i = 0; i < blocks_.size(); ++i) {
+    const Block& b = *blocks_[i];
+    if (!b.has_implicit_part()) continue;
+    const std::size_t o = state_offsets_[i], n = b.state_size();
+    const std::span<double> fi(implicit_scratch_.data() + o, n);
+    b.implicit_derivatives(t, ConstStateView(x.subspan(o, n), b.state_segments()),
+                           StateView(fi, b.state_segments()));
+    for (std::size_t k = 0; k < n; ++k) dx[o + k] -= fi[k];
+  }
 }
 
 }  // namespace icesim::core

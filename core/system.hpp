@@ -48,8 +48,18 @@ class System {
   void commit_step(double t, double step_start, double step_size, std::span<const double> x);
   bool has_commit_step() const;
 
-  // The smallest stable step any block allows, and which block and why.
-  double stable_step_limit(std::string* reason) const;
+  // The smallest stable step any block allows, and which block and why. With
+  // explicit_part_only, the limits of the blocks' explicit parts (for IMEX methods).
+  double stable_step_limit(std::string* reason, bool explicit_part_only = false) const;
+
+  // IMEX split (Block::implicit_derivatives). The implicit part is the sum of the blocks'
+  // implicit parts (zero for the states of blocks without one); the explicit part is evaluate()
+  // minus it. implicit_bandwidth() is the largest half-bandwidth of any block's implicit part.
+  bool has_implicit_part() const;
+  std::size_t implicit_bandwidth() const;
+  void evaluate_implicit(double t, std::span<const double> x, std::span<double> dx) const;
+  void evaluate_explicit(double t, double step_start, double step_size, std::span<const double> x,
+                         std::span<double> dx);
 
  private:
   struct Source {
@@ -76,6 +86,7 @@ class System {
   std::vector<std::size_t> order_;  // evaluation order of outputs
   std::vector<std::size_t> state_offsets_;
   std::size_t state_size_ = 0;
+  std::vector<double> implicit_scratch_;  // evaluate_explicit's implicit part, state-sized
   bool finalized_ = false;
 };
 

@@ -1,0 +1,138 @@
+// The IMEX methods: the split (explicit = derivatives() minus the implicit part) reaches the
+// methods' theoretical order on a stiff problem with an exact solution, far beyond the explicit
+// stability limit, and blocks without an implicit part ride along explicitly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/block.hpp"
+#include "core/integrator.hpp"
+#include "core/system.hpp"
+
+namespace icesim {
+namespace {
+
+// A rotation y1' = -y2, y2' = y1 (non-stiff, explicit) driving a stiff relaxation
+// y3' = -k (y3 - y1) (implicit). With y(0) = (1, 0, k^2 / (k^2 + 1)) the exact solution is
+// y1 = cos t, y2 = sin t, y3 = (k^2 cos t + k sin t) / (k^2 + 1) (the forced linear ODE's
+// particular solution; the homogeneous part e^{-kt} has zero weight).
+class StiffRelaxation final : public core::Block {
+ public:
+  explicit StiffRelaxation(double k) : Block("stiff"), k_(k) { y_ = declare_state("y", 3, "1"); }
+  void initial_state(core::StateView x) const override {
+    x[y_][0] = 1.0;
+    x[y_][1] = 0.0;
+    x[y_][2] = k_ * k_ / (k_ * k_ + 1.0);
+  }
+  void derivatives(const core::StepContext&, core::ConstStateView x,
+                   core::StateView dx) const override {
+    const auto y = x[y_];
+    dx[y_][0] = -y[1];
+    dx[y_][1] = y[0];
+    dx[y_][2] = -k_ * (y[2] - y[0]);
+  }
+  bool has_implicit_part() const override { return true; }
+  void implicit_derivatives(double, core::ConstStateView x, core::StateView dx) const override {
+    const auto y = x[y_];
+    dx[y_][0] = 0.0;
+    dx[y_][1] = 0.0;
+    dx[y_][2] = -k_ * (y[2] - y[0]);
+  }
+  std::size_t implicit_bandwidth() const override { return 2; }
+  double exact(int i, double t) const {
+    if (i == 0) return std::cos(t);
+    if (i == 1) return std::sin(t);
+    return (k_ * k_ * std::cos(t) + k_ * std::sin(t)) / (k_ * k_ + 1.0);
+  }
+
+ private:
+  double k_;
+  core::StateId y_;
+};
+
+// y' = -y, explicit only: its rows of the Newton matrix are identity.
+class Decay final : public core::Block {
+ public:
+  Decay() : Block("decay") { y_ = declare_state("y", 1, "1"); }
+  void initial_state(core::StateView x) const override { x[y_][0] = 1.0; }
+  void derivatives(const core::StepContext&, core::ConstStateView x,
+                   core::StateView dx) const override {
+    dx[y_][0] = -x[y_][0];
+  }
+
+ private:
+  core::StateId y_;
+};
+
+// Largest error at T = 2 of the non-stiff components (stiff = false) or of the stiff one.
+double imex_error(const std::string& method, double dt, double k, bool stiff_component) {
+  core::System sys;
+  auto* stiff = new StiffRelaxation(k);
+  sys.add(std::unique_ptr<core::Block>(stiff));
+  sys.add(std::make_unique<Decay>());
+  sys.finalize();
+  core::IntegratorSettings s;
+  s.method = method;
+  s.step_s = dt;
+  s.relative_tolerance = 1e-12;  // Newton convergence far below the truncation error
+  s.absolute_tolerance = 1e-14;
+  core::Integrator integ(sys, s);
+  std::vector<double> x(sys.state_size());
+  sys.initial_state(x);
+  integ.start(0, x);
+  const double T = 2.0;
+  double t = 0;
+  while (t < T - 1e-12) t = integ.step(T, x);
+  if (stiff_component) return std::abs(x[2] - stiff->exact(2, T));
+  double e = std::abs(x[3] - std::exp(-T));
+  for (int i = 0; i < 2; ++i)
+    e = std::max(e, std::abs(x[static_cast<std::size_t>(i)] - stiff->exact(i, T)));
+  return e;
+}
+
+TEST(IntegratorImex, StiffRelaxationConvergesAtTheMethodsOrder) {
+  // k dt = 1e3 at the largest step: an explicit method would need dt < ~2.8e-4.
+  const double k = 1.0e4;
+  for (const auto& [method, order] :
+       std::vector<std::pair<std::string, int>>{{"imex_ark324", 3}, {"imex_ark436", 4}}) {
+    double e[2][3], o[2][2];
+    for (int st = 0; st < 2; ++st) {
+      for (int m = 0; m < 3; ++m) e[st][m] = imex_error(method, 0.1 / (1 << m), k, st == 1);
+      for (int m = 0; m < 2; ++m) o[st][m] = std::log2(e[st][m] / e[st][m + 1]);
+      std::printf("%s, %s components: errors %.3e %.3e %.3e, observed orders %.3f %.3f\n",
+                  method.c_str(), st ? "stiff" : "non-stiff", e[st][0], e[st][1], e[st][2],
+                  o[st][0], o[st][1]);
+    }
+    // The non-stiff components converge at the pair's order (measured 3.01 and 4.01).
+    EXPECT_NEAR(o[0][0], order, 0.15) << method;
+    EXPECT_NEAR(o[0][1], order, 0.15) << method;
+    // The stiff component shows the order reduction of stage-order-2 ESDIRKs at k dt >> 1
+    // (Kennedy & Carpenter 2003 sec. 2; Hairer & Wanner 1996 sec. IV.15, Prothero-Robinson):
+    // measured order 1.96 for ark324, and for ark436 an error that stalls at ~1e-7. Bounded
+    // here: second order for ark324 and a small error for both.
+    if (order == 3) {
+      EXPECT_GT(o[1][1], 1.8) << method;
+    }
+    EXPECT_LT(e[1][2], 1e-4) << method;
+  }
+}
+
+TEST(IntegratorImex, SplitSumsToTheFullRightHandSide) {
+  core::System sys;
+  sys.add(std::make_unique<StiffRelaxation>(50.0));
+  sys.add(std::make_unique<Decay>());
+  sys.finalize();
+  const std::vector<double> x = {0.3, -0.7, 0.9, 0.4};
+  std::vector<double> f(4), fe(4), fi(4);
+  sys.evaluate(0.5, 0.5, 0.1, x, f);
+  sys.evaluate_explicit(0.5, 0.5, 0.1, x, fe);
+  sys.evaluate_implicit(0.5, x, fi);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(fe[i] + fi[i], f[i]) << i;
+  EXPECT_EQ(fi[0], 0.0);
+  EXPECT_EQ(fi[3], 0.0);  // the block without an implicit part
+  EXPECT_EQ(sys.implicit_bandwidth(), 2u);
+  EXPECT_TRUE(sys.has_implicit_part());
+}
+
+}  // namespace
+}  // namespace icesim
