@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <string>
 
 #include "core/errors.hpp"
 #include "core/integrator.hpp"
@@ -56,7 +57,8 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds) {
   return run_cable_benchmark(segments, seconds, std::cout);
 }
 
-CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostream& out) {
+CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostream& out,
+                                         const std::string& method, double step_s) {
   if (segments < 1) throw core::InputError("--nodes: expected at least 1 segment");
   if (!(seconds > 0)) throw core::InputError("--seconds: expected a positive number");
   CableParams p;
@@ -75,11 +77,19 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
   p.bottom_position_m = {0, 0, -98.0};
   auto sea = std::make_shared<RegularWave>(1.5, 8.0);
   core::System sys;
-  auto& cable = static_cast<CableBlock&>(sys.add(std::make_unique<CableBlock>("cable", p, sea)));
+  sys.add(std::make_unique<CableBlock>("cable", p, sea));
   sys.finalize();
   core::IntegratorSettings s;
-  s.method = "rk4";
-  s.step_s = 0.9 * cable.stable_step_limit();
+  s.method = method;
+  if (!s.fixed_step()) throw core::InputError("--method: expected a fixed-step method");
+  std::string reason;
+  const double limit = sys.stable_step_limit(&reason, s.imex());
+  s.step_s = step_s > 0 ? step_s
+             : s.imex() ? std::min(0.9 * limit, kDefaultImexStep_s)
+                        : 0.9 * limit;
+  if (s.step_s > limit)
+    throw core::InputError("--step: " + std::to_string(s.step_s) + " s exceeds the stable step " +
+                           std::to_string(limit) + " s (" + reason + ")");
   core::Integrator integ(sys, s);
   std::vector<double> x(sys.state_size());
   sys.initial_state(x);
@@ -96,13 +106,15 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
   r.segments = segments;
   r.nodes = segments + 1;
   r.steps = steps;
+  r.method = s.method;
   r.step_s = s.step_s;
   r.simulated_s = t;
   r.wall_s = wall;
   r.node_steps_per_s = static_cast<double>(r.nodes) * static_cast<double>(steps) / wall;
   r.real_time_factor = t / wall;
-  out << "cable: " << segments << " segments, " << r.nodes << " nodes, rk4 step " << s.step_s
-      << " s (" << cable.stable_step_reason() << "), " << steps << " steps\n";
+  out << "cable: " << segments << " segments, " << r.nodes << " nodes, " << s.method << " step "
+      << s.step_s << " s (stable step " << limit << " s: " << reason << "), " << steps
+      << " steps\n";
   out << "node-steps/s: " << r.node_steps_per_s << "\n";
   out << "real-time factor: " << r.real_time_factor << "\n";
   return r;

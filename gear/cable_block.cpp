@@ -9,7 +9,30 @@ namespace icesim::gear {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+
+// Drag on a node of submerged share s in the relative water velocity r, along the tangent t:
+// Hall & Goupee 2015 eqs. 6-7 on the line (per-node coefficients cdn, cdt), Morison
+// (DNV-RP-C205 eq. 6.1) on point masses (cda = 1/2 rho Cd A).
+inline void add_drag(double s, double cdn, double cdt, double cda, double rx, double ry, double rz,
+                     double tx, double ty, double tz, double& fx, double& fy, double& fz) {
+  const double rt = rx * tx + ry * ty + rz * tz;
+  const double rtx = rt * tx, rty = rt * ty, rtz = rt * tz;
+  const double rnx = rx - rtx, rny = ry - rty, rnz = rz - rtz;
+  const double rn = std::sqrt(rnx * rnx + rny * rny + rnz * rnz);
+  const double r = std::sqrt(rx * rx + ry * ry + rz * rz);
+  const double kn = s * (cdn * rn + cda * r);
+  const double kt = s * (cdt * std::abs(rt) + cda * r);
+  fx += kn * rnx + kt * rtx;
+  fy += kn * rny + kt * rty;
+  fz += kn * rnz + kt * rtz;
 }
+// The internal damping grows from zero over the first kDampingRampStrain of strain, so the
+// tension is continuous where a slack segment turns taut (the Kelvin-Voigt force C de/dt
+// would jump there; cf. Hunt & Crossley 1975 for the same device in contact). Newton's
+// iteration in the IMEX methods needs a continuous right-hand side.
+constexpr double kDampingRampStrain = 1e-5;
+inline double damping_ramp(double e) { return std::fmin(1.0, e / kDampingRampStrain); }
+}  // namespace
 
 CableBlock::CableBlock(std::string name, CableParams p,
                        std::shared_ptr<const core::WaterKinematics> water)
@@ -90,11 +113,20 @@ CableBlock::CableBlock(std::string name, CableParams p,
     std::unique_ptr<bool[]> fb(new bool[n]);
     for (std::size_t i = 0; i < n; ++i) fb[i] = fr[i] != 0;
     stable_ = cable_stable_step(m, k, c, kb, cb, std::span<const bool>(fb.get(), n));
+
+    // The explicit part of the IMEX split keeps weight, buoyancy, fluid inertia, the settling
+    // damping (rate c: dt < 2 / c, as above) and the relaxation of the prescribed nodes' states
+    // (rate 1 / kTrackTime_s); its stiffness is negligible.
+    const double rate = std::max(1.0 / kTrackTime_s, p_.settling_damping_1_s);
+    explicit_.limit_s = 2.0 / rate;
+    explicit_.reason =
+        rate > 1.0 / kTrackTime_s
+            ? "settling damping " + std::to_string(rate) + " 1/s: dt < 2/rate"
+            : "tracking of the prescribed ends, rate " + std::to_string(rate) + " 1/s: dt < 2/rate";
   }
 
-  pos_ = declare_state("node_position", 3 * n, "m", false, true);
-  vel_ = declare_state("node_velocity", 3 * n, "m/s", false, true);
   top_len_ = declare_state("top_segment_length", 1, "m");
+  nodes_ = declare_state("node_state", kStride * n, "m, m/s", false, true);
   hauled_ = declare_state("hauled_mass", 1, "kg");
   const bool attached = p_.top_end == EndKind::kAttached;
   if (attached) {
@@ -121,12 +153,16 @@ void CableBlock::resize_workspace() {
     v->assign(n, 0.0);
   for (auto* v : {&w_.qx, &w_.qy, &w_.qz, &w_.tension}) v->assign(n - 1, 0.0);
   w_.key = nullptr;
+  for (auto* v : {&wi_.x, &wi_.y, &wi_.z, &wi_.vx, &wi_.vy, &wi_.vz, &wi_.eta, &wi_.u, &wi_.v,
+                  &wi_.w, &wi_.ax, &wi_.ay, &wi_.az, &wi_.pd, &wi_.fx, &wi_.fy, &wi_.fz})
+    v->assign(n, 0.0);
+  for (auto* v : {&wi_.qx, &wi_.qy, &wi_.qz}) v->assign(n - 1, 0.0);
+  wi_.eta_t = std::numeric_limits<double>::quiet_NaN();
 }
 
 void CableBlock::initial_state(core::StateView x) const {
   const std::size_t n = node_count();
-  auto pos = x[pos_];
-  auto vel = x[vel_];
+  auto st = x[nodes_];
   const core::Vec3 a = p_.top_position_m;
   const core::Vec3 b = p_.bottom_position_m;
   const double span = (b - a).norm();
@@ -138,12 +174,12 @@ void CableBlock::initial_state(core::StateView x) const {
   double s = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const core::Vec3 r = a + dir * (s * scale);
-    pos[i] = r.x();
-    pos[n + i] = r.y();
-    pos[2 * n + i] = r.z();
+    for (int k = 0; k < 3; ++k) {
+      st[kStride * i + static_cast<std::size_t>(k)] = r[k];
+      st[kStride * i + 3 + static_cast<std::size_t>(k)] = 0.0;
+    }
     if (i + 1 < n) s += seg_l0_[i];
   }
-  std::fill(vel.begin(), vel.end(), 0.0);
   x[top_len_][0] = seg_l0_[0];
   x[hauled_][0] = 0.0;
 }
@@ -160,19 +196,14 @@ core::Vec3 CableBlock::top_point(const core::StepContext& c, core::Twist* twist,
 
 void CableBlock::compute(const core::StepContext& c, core::ConstStateView xs) const {
   const std::size_t n = node_count();
-  const auto pos = xs[pos_];
-  const auto vel = xs[vel_];
-  if (pos.size() != 3 * n) throw core::RunError(name() + ": node state size mismatch");
+  const auto st = xs[nodes_];
+  if (st.size() != kStride * n) throw core::RunError(name() + ": node state size mismatch");
   Work& w = w_;
   const double t = c.time();
-  std::copy(pos.begin(), pos.begin() + static_cast<long>(n), w.x.begin());
-  std::copy(pos.begin() + static_cast<long>(n), pos.begin() + static_cast<long>(2 * n),
-            w.y.begin());
-  std::copy(pos.begin() + static_cast<long>(2 * n), pos.end(), w.z.begin());
-  std::copy(vel.begin(), vel.begin() + static_cast<long>(n), w.vx.begin());
-  std::copy(vel.begin() + static_cast<long>(n), vel.begin() + static_cast<long>(2 * n),
-            w.vy.begin());
-  std::copy(vel.begin() + static_cast<long>(2 * n), vel.end(), w.vz.begin());
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* q = st.data() + kStride * i;
+    w.x[i] = q[0], w.y[i] = q[1], w.z[i] = q[2], w.vx[i] = q[3], w.vy[i] = q[4], w.vz[i] = q[5];
+  }
   // Prescribed ends.
   if (p_.top_end == EndKind::kFixed) {
     w.x[0] = p_.top_position_m.x();
@@ -223,7 +254,7 @@ void CableBlock::compute(const core::StepContext& c, core::ConstStateView xs) co
                          qz * (w.vz[j + 1] - w.vz[j])) /
                             l0 -
                         (j == 0 ? l / (l0 * l0) * top_rate : 0.0);  // d(l/l0)/dt, l0 may vary
-      tension = std::fmax(0.0, seg_.ea[j] * e + seg_.c_int[j] * de);
+      tension = std::fmax(0.0, seg_.ea[j] * e + damping_ramp(e) * seg_.c_int[j] * de);
       energy += 0.5 * seg_.ea[j] * e * e * l0;  // strain energy of a taut segment
     }
     w.qx[j] = qx;
@@ -241,22 +272,9 @@ void CableBlock::compute(const core::StepContext& c, core::ConstStateView xs) co
 
   double bed_force = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    // Tributary halves of the adjacent segments (unstretched): mass, volume, drag, added mass.
-    double m = pm_mass_[i], vol = pm_volume_[i], cdn = 0.0, cdt = 0.0, can = 0.0, cat = 0.0,
-           dl = 0.0;
-    for (int side = 0; side < 2; ++side) {
-      if ((side == 0 && i == 0) || (side == 1 && i + 1 == n)) continue;
-      const std::size_t j = side == 0 ? i - 1 : i;
-      const double hl = 0.5 * (j == 0 ? top_len : seg_l0_[j]);
-      m += seg_.mu[j] * hl;
-      const double v = seg_.area[j] * hl;
-      vol += v;
-      cdn += seg_.cdn[j] * hl;
-      cdt += seg_.cdt[j] * hl;
-      can += seg_.can[j] * v;
-      cat += seg_.cat[j] * v;
-      dl += std::sqrt(seg_.area[j] * 4.0 / kPi) * hl;  // contact patch: diameter x length
-    }
+    const NodeProps np = node_props(i, top_len);
+    const double m = np.m, vol = np.vol, cdn = np.cdn, cdt = np.cdt, can = np.can, cat = np.cat,
+                 dl = np.dl;
     mass_total += pm_mass_[i];
     // Tangent: along the neighbouring nodes (Hall & Goupee 2015 eq. 5), the segment at the ends.
     double tx, ty, tz;
@@ -273,26 +291,11 @@ void CableBlock::compute(const core::StepContext& c, core::ConstStateView xs) co
     double adn = 0.0, adt = 0.0;
     energy += m * g_ * w.z[i];
     if (water_) {
-      // Submerged share of the node: linear over one diameter around the local surface.
-      const double d = std::sqrt(4.0 * seg_.area[std::min(i, n - 2)] / kPi);
-      const double depth = w.eta[i] - w.z[i];
-      const double s = d > 0 ? std::clamp(depth / d + 0.5, 0.0, 1.0) : (depth > 0 ? 1.0 : 0.0);
+      const double s = submerged_share(w.eta[i] - w.z[i], np.d);
       if (s > 0.0) {
         fz += s * rho_ * g_ * vol;  // buoyancy (Archimedes)
-        const double rx = w.u[i] - w.vx[i], ry = w.v[i] - w.vy[i], rz = w.w[i] - w.vz[i];
-        const double rt = rx * tx + ry * ty + rz * tz;
-        const double rtx = rt * tx, rty = rt * ty, rtz = rt * tz;
-        const double rnx = rx - rtx, rny = ry - rty, rnz = rz - rtz;
-        const double rn = std::sqrt(rnx * rnx + rny * rny + rnz * rnz);
-        const double rtabs = std::abs(rt);
-        const double r = std::sqrt(rx * rx + ry * ry + rz * rz);
-        // Drag: Hall & Goupee 2015 eqs. 6-7 on the line, Morison (DNV-RP-C205 eq. 6.1) on
-        // point masses, all in the relative velocity.
-        const double kn = s * (cdn * rn + pm_cda_[i] * r);
-        const double kt = s * (cdt * rtabs + pm_cda_[i] * r);
-        fx += kn * rnx + kt * rtx;
-        fy += kn * rny + kt * rty;
-        fz += kn * rnz + kt * rtz;
+        add_drag(s, cdn, cdt, pm_cda_[i], w.u[i] - w.vx[i], w.v[i] - w.vy[i], w.w[i] - w.vz[i], tx,
+                 ty, tz, fx, fy, fz);
         // Fluid inertia: (1 + Ca) rho V a_water, normal and tangential (Morison; DNV-RP-C205
         // eq. 6.1); the Ca rho V part of the node's own acceleration goes to the mass matrix.
         adn = s * rho_ * (can + pm_ca_[i]);
@@ -368,19 +371,26 @@ void CableBlock::derivatives(const core::StepContext& c, core::ConstStateView x,
                              core::StateView dx) const {
   if (w_.key != x.all().data() || w_.t != c.time()) compute(c, x);
   const std::size_t n = node_count();
-  auto dp = dx[pos_];
-  auto dv = dx[vel_];
+  const auto st = x[nodes_];
+  auto d = dx[nodes_];
   const Work& w = w_;
   for (std::size_t i = 0; i < n; ++i) {
-    dp[i] = w.vx[i];
-    dp[n + i] = w.vy[i];
-    dp[2 * n + i] = w.vz[i];
+    double* dq = d.data() + kStride * i;
     const bool prescribed = (i == 0 && p_.top_end != EndKind::kFree) ||
                             (i + 1 == n && p_.bottom_end == EndKind::kFixed);
     if (prescribed) {
-      dv[i] = dv[n + i] = dv[2 * n + i] = 0.0;
+      // The node's state follows the prescribed motion (it is what the implicit part sees).
+      const double* q = st.data() + kStride * i;
+      const double r[6] = {w.x[i], w.y[i], w.z[i], w.vx[i], w.vy[i], w.vz[i]};
+      for (int k = 0; k < 3; ++k) {
+        dq[k] = r[3 + k] + (r[k] - q[k]) / kTrackTime_s;
+        dq[3 + k] = (r[3 + k] - q[3 + k]) / kTrackTime_s;
+      }
       continue;
     }
+    dq[0] = w.vx[i];
+    dq[1] = w.vy[i];
+    dq[2] = w.vz[i];
     // Mass matrix m I + a_n (I - t t^T) + a_t t t^T = alpha I + beta t t^T, inverted in closed
     // form (Sherman-Morrison): (1/alpha) (I - beta / (alpha + beta) t t^T).
     const double tx = w.ax[i], ty = w.ay[i], tz = w.az[i];
@@ -388,13 +398,131 @@ void CableBlock::derivatives(const core::StepContext& c, core::ConstStateView x,
     const double beta = w.adt[i] - w.adn[i];
     const double ft = w.fx[i] * tx + w.fy[i] * ty + w.fz[i] * tz;
     const double k = beta / (alpha + beta) * ft;
-    dv[i] = (w.fx[i] - k * tx) / alpha;
-    dv[n + i] = (w.fy[i] - k * ty) / alpha;
-    dv[2 * n + i] = (w.fz[i] - k * tz) / alpha;
+    dq[3] = (w.fx[i] - k * tx) / alpha;
+    dq[4] = (w.fy[i] - k * ty) / alpha;
+    dq[5] = (w.fz[i] - k * tz) / alpha;
   }
   const double rate = winch_rate(c.time(), x[top_len_][0]);
   dx[top_len_][0] = rate;
   dx[hauled_][0] = -rate * seg_.mu[0];  // mass per length of the top segment into the winch
+}
+
+CableBlock::NodeProps CableBlock::node_props(std::size_t i, double top_len) const {
+  // Tributary halves of the adjacent segments (unstretched): mass, volume, drag, added mass.
+  const std::size_t n = node_count();
+  NodeProps r{pm_mass_[i], pm_volume_[i], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  for (int side = 0; side < 2; ++side) {
+    if ((side == 0 && i == 0) || (side == 1 && i + 1 == n)) continue;
+    const std::size_t j = side == 0 ? i - 1 : i;
+    const double hl = 0.5 * (j == 0 ? top_len : seg_l0_[j]);
+    r.m += seg_.mu[j] * hl;
+    const double v = seg_.area[j] * hl;
+    r.vol += v;
+    r.cdn += seg_.cdn[j] * hl;
+    r.cdt += seg_.cdt[j] * hl;
+    r.can += seg_.can[j] * v;
+    r.cat += seg_.cat[j] * v;
+    r.dl += std::sqrt(seg_.area[j] * 4.0 / kPi) * hl;  // contact patch: diameter x length
+  }
+  r.d = std::sqrt(4.0 * seg_.area[std::min(i, n - 2)] / kPi);
+  return r;
+}
+
+double CableBlock::submerged_share(double depth, double d) const {
+  // Submerged share of the node: linear over one diameter around the local surface.
+  return d > 0 ? std::clamp(depth / d + 0.5, 0.0, 1.0) : (depth > 0 ? 1.0 : 0.0);
+}
+
+void CableBlock::implicit_derivatives(double t, core::ConstStateView xs, core::StateView dx) const {
+  // The stiff part of derivatives(): dx/dt = v, and the axial tension, seabed contact and drag
+  // through the same mass matrix, from the cable's own states (the prescribed nodes' states
+  // track the prescribed motion). Everything else is left to the explicit part.
+  const std::size_t n = node_count();
+  const auto st = xs[nodes_];
+  auto d = dx.all();
+  std::fill(d.begin(), d.end(), 0.0);
+  if (st.size() != kStride * n) throw core::RunError(name() + ": node state size mismatch");
+  ImplicitWork& w = wi_;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* q = st.data() + kStride * i;
+    w.x[i] = q[0], w.y[i] = q[1], w.z[i] = q[2], w.vx[i] = q[3], w.vy[i] = q[4], w.vz[i] = q[5];
+  }
+  // The water (elevation for the submerged share, velocity for the drag) is evaluated once per
+  // time at the first positions seen: within one stage the Newton iterates move the nodes by
+  // far less than the waves' length scales, and every call at that time sees the same values,
+  // so the explicit part (derivatives() minus this) and ARKODE's implicit stage values agree.
+  if (water_ && w.eta_t != t) {
+    water_->elevation(t, w.x, w.y, w.eta);
+    water_->kinematics(t, w.x, w.y, w.z, w.u, w.v, w.w, w.ax, w.ay, w.az, w.pd);
+    w.eta_t = t;
+  }
+  const double top_len = xs[top_len_][0];
+  const double top_rate = winch_rate(t, top_len);
+  std::fill(w.fx.begin(), w.fx.end(), 0.0);
+  std::fill(w.fy.begin(), w.fy.end(), 0.0);
+  std::fill(w.fz.begin(), w.fz.end(), 0.0);
+  // Axial tension, as in compute() (Hall & Goupee 2015 eqs. 2-3).
+  for (std::size_t j = 0; j + 1 < n; ++j) {
+    const double l0 = j == 0 ? top_len : seg_l0_[j];
+    const double ddx = w.x[j + 1] - w.x[j], ddy = w.y[j + 1] - w.y[j], ddz = w.z[j + 1] - w.z[j];
+    const double l = std::sqrt(ddx * ddx + ddy * ddy + ddz * ddz);
+    const double inv = l > 0 ? 1.0 / l : 0.0;
+    const double qx = ddx * inv, qy = ddy * inv, qz = ddz * inv;
+    const double e = l / l0 - 1.0;
+    double tension = 0.0;
+    if (e > 0.0) {
+      const double de = (qx * (w.vx[j + 1] - w.vx[j]) + qy * (w.vy[j + 1] - w.vy[j]) +
+                         qz * (w.vz[j + 1] - w.vz[j])) /
+                            l0 -
+                        (j == 0 ? l / (l0 * l0) * top_rate : 0.0);
+      tension = std::fmax(0.0, seg_.ea[j] * e + damping_ramp(e) * seg_.c_int[j] * de);
+    }
+    w.qx[j] = qx, w.qy[j] = qy, w.qz[j] = qz;
+    w.fx[j] += tension * qx, w.fy[j] += tension * qy, w.fz[j] += tension * qz;
+    w.fx[j + 1] -= tension * qx, w.fy[j + 1] -= tension * qy, w.fz[j + 1] -= tension * qz;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool prescribed = (i == 0 && p_.top_end != EndKind::kFree) ||
+                            (i + 1 == n && p_.bottom_end == EndKind::kFixed);
+    if (prescribed) continue;
+    const NodeProps np = node_props(i, top_len);
+    double fx = w.fx[i], fy = w.fy[i], fz = w.fz[i];
+    if (bed_) {
+      const SeabedForce b =
+          seabed_force(p_.seabed, bed_z_, np.dl, w.z[i], w.vx[i], w.vy[i], w.vz[i]);
+      fx += b.fx, fy += b.fy, fz += b.fz;
+    }
+    double tx, ty, tz;  // the node's tangent, as in compute()
+    if (i == 0) {
+      tx = w.qx[0], ty = w.qy[0], tz = w.qz[0];
+    } else if (i + 1 == n) {
+      tx = w.qx[n - 2], ty = w.qy[n - 2], tz = w.qz[n - 2];
+    } else {
+      tx = w.qx[i - 1] + w.qx[i], ty = w.qy[i - 1] + w.qy[i], tz = w.qz[i - 1] + w.qz[i];
+      const double tn = std::sqrt(tx * tx + ty * ty + tz * tz);
+      if (tn > 0) tx /= tn, ty /= tn, tz /= tn;
+    }
+    double adn = 0.0, adt = 0.0;
+    if (water_) {
+      const double s = submerged_share(w.eta[i] - w.z[i], np.d);
+      if (s > 0.0) {
+        add_drag(s, np.cdn, np.cdt, pm_cda_[i], w.u[i] - w.vx[i], w.v[i] - w.vy[i],
+                 w.w[i] - w.vz[i], tx, ty, tz, fx, fy, fz);
+        adn = s * rho_ * (np.can + pm_ca_[i]);
+        adt = s * rho_ * (np.cat + pm_ca_[i]);
+      }
+    }
+    // The same Sherman-Morrison inverse of m I + a_n (I - t t^T) + a_t t t^T as derivatives().
+    const double alpha = np.m + adn, beta = adt - adn;
+    const double k = beta / (alpha + beta) * (fx * tx + fy * ty + fz * tz);
+    double* dq = d.data() + position_index(i, 0);
+    dq[0] = w.vx[i];
+    dq[1] = w.vy[i];
+    dq[2] = w.vz[i];
+    dq[3] = (fx - k * tx) / alpha;
+    dq[4] = (fy - k * ty) / alpha;
+    dq[5] = (fz - k * tz) / alpha;
+  }
 }
 
 double CableBlock::winch_rate(double t, double top_len) const {
@@ -421,18 +549,20 @@ core::Vec3 CableBlock::water_entry_point(std::span<const double> x, std::span<co
 
 core::EventResult CableBlock::after_step(const core::StepContext& c, core::StateBuffer& xb) {
   core::EventResult r;
-  std::vector<double>& pos = xb[pos_];
-  std::vector<double>& vel = xb[vel_];
+  std::vector<double>& st = xb[nodes_];
   double& top_len = xb[top_len_][0];
   double& hauled = xb[hauled_][0];
   std::size_t n = node_count();
   // The top node's true position (the state of a prescribed node is not used).
   core::Vec3 top = p_.top_position_m;
   if (p_.top_end == EndKind::kAttached) top = top_point(c, nullptr, nullptr);
-  if (p_.top_end == EndKind::kFree) top = core::Vec3(pos[0], pos[n], pos[2 * n]);
-  auto node = [&](std::size_t i) { return core::Vec3(pos[i], pos[n + i], pos[2 * n + i]); };
-  auto erase_node = [&](std::vector<double>& a, std::size_t i) {
-    for (int k = 2; k >= 0; --k) a.erase(a.begin() + static_cast<long>(k * n + i));
+  auto node = [&](std::size_t i) {
+    return core::Vec3(st[kStride * i], st[kStride * i + 1], st[kStride * i + 2]);
+  };
+  if (p_.top_end == EndKind::kFree) top = node(0);
+  auto erase_node = [&](std::size_t i) {
+    st.erase(st.begin() + static_cast<long>(kStride * i),
+             st.begin() + static_cast<long>(kStride * (i + 1)));
   };
   bool changed = false;
   const auto min_segments = static_cast<std::size_t>(p_.winch.minimum_segments);
@@ -447,8 +577,7 @@ core::EventResult CableBlock::after_step(const core::StepContext& c, core::State
     // Mass leaving the line: the rest of the top segment, the removed node's point mass, and the
     // change of the lower segment's unstretched length (its momentum goes into the winch).
     hauled += seg_.mu[0] * top_len + seg_.mu[1] * (seg_l0_[1] - l_new) + pm_mass_[1];
-    erase_node(pos, 1);
-    erase_node(vel, 1);
+    erase_node(1);
     for (auto* v : {&seg_l0_, &seg_.ea, &seg_.c_int, &seg_.mu, &seg_.area, &seg_.cdn, &seg_.cdt,
                     &seg_.can, &seg_.cat, &seg_.nominal})
       v->erase(v->begin());
@@ -464,15 +593,12 @@ core::EventResult CableBlock::after_step(const core::StepContext& c, core::State
     const double s = nominal / top_len;  // share of the top segment below the new node
     const core::Vec3 x1 = node(1);
     const core::Vec3 xn = x1 + s * (top - x1);
-    std::vector<double> vnew(3);
-    for (int k = 0; k < 3; ++k)
-      vnew[static_cast<std::size_t>(k)] =
-          vel[static_cast<std::size_t>(k) * n + 1] +
-          s * (vel[static_cast<std::size_t>(k) * n] - vel[static_cast<std::size_t>(k) * n + 1]);
-    for (int k = 2; k >= 0; --k) {
-      pos.insert(pos.begin() + static_cast<long>(k * n + 1), xn[k]);
-      vel.insert(vel.begin() + static_cast<long>(k * n + 1), vnew[static_cast<std::size_t>(k)]);
+    double q[kStride];
+    for (std::size_t k = 0; k < 3; ++k) {
+      q[k] = xn[static_cast<long>(k)];
+      q[3 + k] = st[kStride + 3 + k] + s * (st[3 + k] - st[kStride + 3 + k]);
     }
+    st.insert(st.begin() + static_cast<long>(kStride), q, q + kStride);
     for (auto* v : {&seg_l0_, &seg_.ea, &seg_.c_int, &seg_.mu, &seg_.area, &seg_.cdn, &seg_.cdt,
                     &seg_.can, &seg_.cat, &seg_.nominal})
       v->insert(v->begin(), v->front());

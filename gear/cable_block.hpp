@@ -5,15 +5,22 @@
 // mass (normal and tangential) in the relative water velocity, flat-seabed contact, a winch at the
 // top end that removes (hauls) or inserts (pays out) nodes, and the water-entry point.
 //
-// States (structure of arrays; n nodes from the top, node 0, to the bottom, node n-1):
-//   node_position [x0..xn-1, y0..yn-1, z0..zn-1] (m), node_velocity likewise (m/s): resizable;
-//   top_segment_length (m, unstretched, the winch's), hauled_mass (kg).
+// States (n nodes from the top, node 0, to the bottom, node n-1): top_segment_length (m,
+//   unstretched, the winch's); node_state, interleaved per node [x y z vx vy vz] (m, m/s),
+//   resizable, so that the implicit part's Jacobian is banded (half-bandwidth 12); hauled_mass
+//   (kg). A prescribed node's (fixed or attached end) state follows the prescribed motion
+//   through a relaxation (kTrackTime_s); the forces use the prescribed motion itself.
+// IMEX split (Block::implicit_derivatives): the implicit part is dx/dt = v and the axial
+//   tension (elastic + internal damping), seabed contact and drag through the node mass
+//   matrix, computed from the cable's own states only; weight, buoyancy, fluid inertia and the
+//   settling damping stay explicit.
 // Inputs (top end attached only): top_pose (pose), top_twist (twist) of the carrying body.
 // Outputs: top_wrench (global frame; the force the line exerts on the top point, moment about
 //   top_pose.position, i.e. the carrying body's reference point; zero moment for a fixed top),
 //   top_tension (N, |top_wrench.force|), node_count, unstretched_length (m), water_entry
 //   (vector3, global), total_mass (kg, nodes still out of the winch), hauled_mass (kg),
 //   seabed_normal_force (N), mechanical_energy (J: kinetic + gravity + strain; no buoyancy).
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -38,13 +45,27 @@ class CableBlock final : public core::Block {
   bool has_events() const override { return p_.winch.enabled; }
   double stable_step_limit() const override { return stable_.limit_s; }
   std::string stable_step_reason() const override { return stable_.reason; }
+  bool has_implicit_part() const override { return true; }
+  void implicit_derivatives(double t, core::ConstStateView x, core::StateView dx) const override;
+  std::size_t implicit_bandwidth() const override { return kStride + 6; }
+  double explicit_part_step_limit() const override { return explicit_.limit_s; }
+  std::string explicit_part_step_reason() const override { return explicit_.reason; }
+
+  // Layout of the block's state: top length, then kStride values per node, then hauled mass.
+  static constexpr std::size_t kStride = 6;
+  static constexpr double kTrackTime_s = 0.1;  // relaxation of a prescribed node's state
+  static std::size_t position_index(std::size_t node, int axis) {
+    return 1 + kStride * node + static_cast<std::size_t>(axis);
+  }
+  static std::size_t velocity_index(std::size_t node, int axis) {
+    return position_index(node, axis) + 3;
+  }
 
   const CableParams& params() const { return p_; }
   std::size_t node_count() const { return seg_l0_.size() + 1; }
   double gravity() const { return g_; }
   double water_density() const { return rho_; }
-  core::StateId position_state() const { return pos_; }
-  core::StateId velocity_state() const { return vel_; }
+  core::StateId node_state() const { return nodes_; }
   // Where the gear crosses z = 0 from the top node down, interpolated along the line (see
   // docs/gear.md); the bottom node when it never does, the top node when it starts submerged.
   static core::Vec3 water_entry_point(std::span<const double> x, std::span<const double> y,
@@ -54,6 +75,11 @@ class CableBlock final : public core::Block {
   struct Segments {  // per segment, top to bottom
     std::vector<double> ea, c_int, mu, area, cdn, cdt, can, cat, nominal;
   };
+  struct NodeProps {  // tributary halves of the adjacent segments (unstretched)
+    double m, vol, cdn, cdt, can, cat, dl, d;
+  };
+  NodeProps node_props(std::size_t i, double top_len) const;
+  double submerged_share(double depth, double diameter) const;
   void compute(const core::StepContext& c, core::ConstStateView x) const;
   void resize_workspace();
   double winch_rate(double t, double top_len) const;  // d(top unstretched length)/dt
@@ -66,10 +92,10 @@ class CableBlock final : public core::Block {
   std::vector<double> seg_l0_;  // unstretched lengths; [0] is shadowed by the state when winching
   Segments seg_;
   std::vector<double> pm_mass_, pm_volume_, pm_cda_, pm_ca_;  // per node point masses
-  StableStep stable_;
+  StableStep stable_, explicit_;
   double initial_mass_ = 0.0;
 
-  core::StateId pos_, vel_, top_len_, hauled_;
+  core::StateId top_len_, nodes_, hauled_;
   core::InputId pose_in_, twist_in_;
   core::OutputId wrench_out_, tension_out_, count_out_, length_out_, entry_out_, mass_out_,
       hauled_out_, bed_out_, energy_out_;
@@ -85,6 +111,12 @@ class CableBlock final : public core::Block {
     double top_fx = 0, top_fy = 0, top_fz = 0, bed_force = 0, energy = 0, mass_total = 0;
   };
   mutable Work w_;
+  // The implicit part's workspace (separate, so it never invalidates w_).
+  struct ImplicitWork {
+    std::vector<double> x, y, z, vx, vy, vz, eta, u, v, w, ax, ay, az, pd, fx, fy, fz, qx, qy, qz;
+    double eta_t = std::numeric_limits<double>::quiet_NaN();
+  };
+  mutable ImplicitWork wi_;
 };
 
 }  // namespace icesim::gear

@@ -28,8 +28,13 @@ inline SeabedForce seabed_force(const SeabedParams& p, double bed_z, double area
   SeabedForce f;
   const double pen = bed_z - z;
   if (pen <= 0.0) return f;
-  // Normal: spring-damper on the penetration, never pulling the node down (no adhesion).
-  f.fz = std::fmax(0.0, area_m2 * (p.stiffness_pa_m * pen - p.damping_pa_s_m * vz));
+  // Normal: spring-damper on the penetration, never pulling the node down (no adhesion). The
+  // damping grows from zero over the first kDampingRamp_m of penetration, so the force is
+  // continuous at first contact (the idea of Hunt & Crossley 1975, damping proportional to
+  // penetration), which the Newton iteration of the IMEX methods needs.
+  constexpr double kDampingRamp_m = 1e-4;
+  const double ramp = std::fmin(1.0, pen / kDampingRamp_m);
+  f.fz = std::fmax(0.0, area_m2 * (p.stiffness_pa_m * pen - ramp * p.damping_pa_s_m * vz));
   if (p.friction_coefficient > 0.0) {
     // Regularised Coulomb: F = -mu N v / sqrt(|v|^2 + v_reg^2), which tends to -mu N v/|v|.
     const double s =

@@ -21,7 +21,9 @@ struct Command {
 const std::map<std::string, Command>& commands() {
   static const std::map<std::string, Command> c = {
       {"run", {command_run, "run a scenario and write DIR/results.h5"}},
-      {"bench", {command_bench, "throughput benchmarks: bench cable --nodes N [--seconds S]"}},
+      {"bench",
+       {command_bench,
+        "throughput benchmarks: bench cable --nodes N [--seconds S] [--method M] [--step DT]"}},
       {"check", {command_check, "validate a scenario and print it fully resolved; runs nothing"}},
       {"hydro",
        {command_hydro,
@@ -51,7 +53,7 @@ void print_help() {
       "  icesim hydro fit (--wamit ROOT | --database FILE) [--out FILE] [--max-order N]\n"
       "  icesim hydro strip --sections FILE --condition FILE [--speed U] [--headings DEG,...]\n"
       "               [--frequencies W0:W1:N] [--wamit ROOT] [--mesh FILE] --out FILE\n"
-      "  icesim bench cable --nodes N [--seconds S]\n"
+      "  icesim bench cable --nodes N [--seconds S] [--method M] [--step DT]\n"
       "  icesim bench contact --floes N --concentration C [--steps S] [--threads T]\n\n"
       "options:\n"
       "  --help     this text        --version  the version and git revision\n\n"

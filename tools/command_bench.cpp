@@ -1,4 +1,4 @@
-// icesim bench cable --nodes N [--seconds S]
+// icesim bench cable --nodes N [--seconds S] [--method M] [--step DT]
 // Throughput benchmarks of the hot loops, printed as figures (never asserted in tests).
 #include <cstdio>
 #include <iostream>
@@ -13,14 +13,17 @@ namespace icesim::tools {
 namespace {
 
 int bench_cable(const std::vector<std::string>& args) {
-  Options opt(args, {"--nodes", "--seconds"}, {});
+  Options opt(args, {"--nodes", "--seconds", "--method", "--step"}, {});
   if (!opt.positional().empty())
     throw UsageError{"unexpected argument '" + opt.positional()[0] + "'"};
   const long segments = opt.integer("--nodes", 100);
   const double seconds = opt.number("--seconds", 10.0);
   if (segments < 2 || segments > 100000) throw UsageError{"--nodes: expected 2 to 100000 segments"};
   if (!(seconds > 0)) throw UsageError{"--seconds: expected a positive simulated duration"};
-  gear::run_cable_benchmark(static_cast<int>(segments), seconds, std::cout);
+  const double step = opt.number("--step", 0.0);
+  if (step < 0) throw UsageError{"--step: expected a positive step in seconds"};
+  gear::run_cable_benchmark(static_cast<int>(segments), seconds, std::cout,
+                            opt.value("--method", "imex_ark324"), step);
   return 0;
 }
 

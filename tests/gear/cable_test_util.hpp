@@ -1,8 +1,9 @@
 #pragma once
-// Helpers for the cable tests: reading a named output and stepping a system with rk4.
+// Helpers for the cable tests: reading a named output and stepping a system.
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/integrator.hpp"
@@ -18,15 +19,17 @@ inline std::span<const double> output(const core::System& sys, std::size_t block
   return {};
 }
 
-// Runs to t_end with fixed-step rk4 through the framework, applying after_step events like
-// core::run_simulation does; `each` is called after every accepted step (outputs evaluated).
+// Runs to t_end with a fixed-step method through the framework, applying after_step events
+// like core::run_simulation does; `each` is called after every accepted step (outputs
+// evaluated). The step must respect the stable step the method is limited by.
 template <class F>
-void run_rk4(core::System& sys, std::vector<double>& x, double dt, double t_end, F&& each) {
+void run_fixed(core::System& sys, std::vector<double>& x, const std::string& method, double dt,
+               double t_end, F&& each) {
   core::IntegratorSettings s;
-  s.method = "rk4";
+  s.method = method;
   s.step_s = dt;
   std::string reason;
-  ASSERT_LE(dt, sys.stable_step_limit(&reason)) << reason;
+  ASSERT_LE(dt, sys.stable_step_limit(&reason, s.imex())) << reason;
   core::Integrator integ(sys, s);
   integ.start(0.0, x);
   double t = 0.0;
@@ -41,6 +44,11 @@ void run_rk4(core::System& sys, std::vector<double>& x, double dt, double t_end,
     sys.evaluate_outputs(t, x);
     each(t);
   }
+}
+
+template <class F>
+void run_rk4(core::System& sys, std::vector<double>& x, double dt, double t_end, F&& each) {
+  run_fixed(sys, x, "rk4", dt, t_end, std::forward<F>(each));
 }
 
 }  // namespace icesim::gear::testing

@@ -54,7 +54,7 @@ TEST(CableAttached, TopFollowsTheBodyAndTheWrenchActsAtTheAttachmentPoint) {
   // The bottom node has followed the body: 0.2 m/s x 20 s = 4 m forward.
   const std::size_t n = cable.node_count();
   const std::size_t off = sys.state_offset(li);
-  EXPECT_NEAR(x[off + n - 1], 1.0 + 0.2 * t_end, 0.5);
+  EXPECT_NEAR(x[off + CableBlock::position_index(n - 1, 0)], 1.0 + 0.2 * t_end, 0.5);
 }
 
 }  // namespace

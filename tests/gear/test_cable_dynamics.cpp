@@ -26,19 +26,17 @@ TEST(CableDynamics, HangingChainFrequenciesMatchBesselZeros) {
   p.top_position_m = {0, 0, 0};
   p.bottom_position_m = {0, 0, -length};
   core::System sys;
-  auto& cable =
-      static_cast<CableBlock&>(sys.add(std::make_unique<CableBlock>("chain", p, nullptr)));
+  sys.add(std::make_unique<CableBlock>("chain", p, nullptr));
   sys.finalize();
   std::vector<double> x(sys.state_size());
   sys.initial_state(x);
-  const std::size_t n = cable.node_count();
   // Static equilibrium: segment j carries the weight of the lumped masses below it.
   const double ls = s.segment_length_m;
   double z = 0.0;
   for (int j = 0; j < segs; ++j) {
     const double tension = g * mu * ls * (segs - j - 0.5);
     z -= ls * (1.0 + tension / ea);
-    x[2 * n + static_cast<std::size_t>(j) + 1] = z;
+    x[CableBlock::position_index(static_cast<std::size_t>(j) + 1, 2)] = z;
   }
   // Transverse stiffness: K_ik = d a_x(i) / d x(k) over the free nodes, by central differences.
   std::vector<double> dx(x.size());
@@ -46,13 +44,14 @@ TEST(CableDynamics, HangingChainFrequenciesMatchBesselZeros) {
   const double h = 1e-6;
   for (int c = 0; c < segs; ++c) {
     std::vector<double> xp = x, xm = x;
-    xp[static_cast<std::size_t>(c) + 1] += h;
-    xm[static_cast<std::size_t>(c) + 1] -= h;
+    xp[CableBlock::position_index(static_cast<std::size_t>(c) + 1, 0)] += h;
+    xm[CableBlock::position_index(static_cast<std::size_t>(c) + 1, 0)] -= h;
     std::vector<double> dp(x.size()), dm(x.size());
     sys.evaluate(0.0, 0.0, 0.0, xp, dp);
     sys.evaluate(0.0, 0.0, 0.0, xm, dm);
     for (int r = 0; r < segs; ++r) {
-      const std::size_t iv = 3 * n + static_cast<std::size_t>(r) + 1;  // x-velocity rate of node
+      // x-velocity rate of node r + 1
+      const std::size_t iv = CableBlock::velocity_index(static_cast<std::size_t>(r) + 1, 0);
       k(r, c) = (dp[iv] - dm[iv]) / (2 * h);
     }
   }
@@ -103,6 +102,37 @@ TEST(CableDynamics, SwingingLineKeepsEnergyWithRk4) {
   // fastest axial modes by ~(omega dt)^6 / 72 per step, which hold little of the energy. The
   // bound leaves a 4x margin over the measurement; a wrong force law drifts by tens of %.
   EXPECT_LT(worst, 0.0025 * scale);
+}
+
+TEST(CableDynamics, SwingingLineKeepsEnergyWithImex) {
+  // The same swing with imex_ark324 at 20 ms, ~90x the explicit axial limit: the L-stable
+  // implicit part damps the axial modes it does not resolve, and the swing (omega dt ~ 0.02)
+  // loses energy at the scheme's O((omega dt)^4) dissipation.
+  CableSection s;
+  s.segments = 20;
+  s.segment_length_m = 0.5;
+  s.mass_per_length_kg_m = 1.0;
+  s.axial_stiffness_n = 1.0e5;
+  CableParams p;
+  p.sections = {s};
+  p.top_position_m = {0, 0, 0};
+  p.bottom_position_m = {10.0 * std::sin(0.5236), 0, -10.0 * std::cos(0.5236)};
+  core::System sys;
+  sys.add(std::make_unique<CableBlock>("line", p, nullptr));
+  sys.finalize();
+  std::vector<double> x(sys.state_size());
+  sys.initial_state(x);
+  sys.evaluate_outputs(0.0, x);
+  const double e0 = testing::output(sys, 0, "mechanical_energy")[0];
+  const double scale = 10.0 * 9.80665 * 10.0 * (1 - std::cos(0.5236)) / 2;
+  double worst = 0.0;
+  testing::run_fixed(sys, x, "imex_ark324", 0.02, 4.0, [&](double) {
+    worst = std::max(worst, std::abs(testing::output(sys, 0, "mechanical_energy")[0] - e0));
+  });
+  std::printf(
+      "energy (imex_ark324, dt 0.02 s): worst drift %.3e J of swing energy %.3f J (%.4f %%)\n",
+      worst, scale, 100 * worst / scale);
+  EXPECT_LT(worst, 0.01 * scale);
 }
 
 }  // namespace

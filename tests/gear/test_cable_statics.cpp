@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "gear/cable_block.hpp"
 #include "tests/gear/cable_test_util.hpp"
@@ -14,7 +15,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-TEST(CableStatics, ElasticCatenaryWithSeabedMatchesAnalytic) {
+// dt 0: 0.8 x the method's stable step.
+void check_catenary(const std::string& method, double dt) {
   // 100 m chain-like line, anchor on a 30 m deep seabed, fairlead at the surface 80 m away.
   const double depth = 30.0, span = 80.0;
   CableSection s;
@@ -38,7 +40,9 @@ TEST(CableStatics, ElasticCatenaryWithSeabedMatchesAnalytic) {
   sys.finalize();
   std::vector<double> x(sys.state_size());
   sys.initial_state(x);
-  testing::run_rk4(sys, x, 0.8 * cable.stable_step_limit(), 80.0, [](double) {});
+  const bool imex = method.rfind("imex_", 0) == 0;
+  if (dt == 0) dt = 0.8 * (imex ? cable.explicit_part_step_limit() : cable.stable_step_limit());
+  testing::run_fixed(sys, x, method, dt, 80.0, [](double) {});
   sys.evaluate_outputs(80.0, x);
 
   const double area = 0.25 * kPi * s.diameter_m * s.diameter_m;
@@ -50,12 +54,13 @@ TEST(CableStatics, ElasticCatenaryWithSeabedMatchesAnalytic) {
   // line except the anchor node's half segment, which the anchor holds.
   const double bed = testing::output(sys, 0, "seabed_normal_force")[0];
   const double grounded = bed / w + 0.5 * s.segment_length_m;
-  RecordProperty("tension_model_n", std::to_string(tension));
-  RecordProperty("tension_exact_n", std::to_string(exact.fairlead_tension_n()));
-  RecordProperty("grounded_model_m", std::to_string(grounded));
-  RecordProperty("grounded_exact_m", std::to_string(exact.grounded_length_m));
-  std::printf("catenary: T %.3f vs %.3f N; grounded %.4f vs %.4f m\n", tension,
-              exact.fairlead_tension_n(), grounded, exact.grounded_length_m);
+  ::testing::Test::RecordProperty("tension_model_n", std::to_string(tension));
+  ::testing::Test::RecordProperty("tension_exact_n", std::to_string(exact.fairlead_tension_n()));
+  ::testing::Test::RecordProperty("grounded_model_m", std::to_string(grounded));
+  ::testing::Test::RecordProperty("grounded_exact_m", std::to_string(exact.grounded_length_m));
+  std::printf("catenary (%s, dt %.3g s): T %.3f vs %.3f N; grounded %.4f vs %.4f m\n",
+              method.c_str(), dt, tension, exact.fairlead_tension_n(), grounded,
+              exact.grounded_length_m);
   // 1 %: the brief's criterion; the lumped line's error is O(segment length^2) well below it.
   EXPECT_NEAR(tension, exact.fairlead_tension_n(), 0.01 * exact.fairlead_tension_n());
   EXPECT_NEAR(grounded, exact.grounded_length_m, 0.01 * exact.grounded_length_m);
@@ -63,9 +68,15 @@ TEST(CableStatics, ElasticCatenaryWithSeabedMatchesAnalytic) {
   const auto wr = testing::output(sys, 0, "top_wrench");
   EXPECT_NEAR(-wr[0], exact.horizontal_n, 0.01 * exact.horizontal_n);
   // At rest: every free node's velocity is tiny (the settling damping no longer matters).
-  const auto vel =
-      std::span<const double>(x).subspan(3 * cable.node_count(), 3 * cable.node_count());
-  for (double v : vel) EXPECT_LT(std::abs(v), 1e-3);
+  for (std::size_t i = 0; i < cable.node_count(); ++i)
+    for (int k = 0; k < 3; ++k) EXPECT_LT(std::abs(x[CableBlock::velocity_index(i, k)]), 1e-3);
+}
+
+TEST(CableStatics, ElasticCatenaryWithSeabedMatchesAnalytic) { check_catenary("rk4", 0.0); }
+
+TEST(CableStatics, ElasticCatenaryWithSeabedMatchesAnalyticImex) {
+  // The IMEX step is 50 ms, ~300x the explicit axial limit of this line.
+  check_catenary("imex_ark324", 0.05);
 }
 
 TEST(CableStatics, WeightedRopeInCurrentSettlesAtDragAngle) {
@@ -98,18 +109,20 @@ TEST(CableStatics, WeightedRopeInCurrentSettlesAtDragAngle) {
   sys.initial_state(x);
   testing::run_rk4(sys, x, 0.8 * cable.stable_step_limit(), 60.0, [](double) {});
   const std::size_t n = cable.node_count();
-  const double dx = x[n - 1] - x[0], dz = x[3 * n - 1] - x[2 * n];
+  auto pos = [&](std::size_t i, int axis) { return x[CableBlock::position_index(i, axis)]; };
+  auto vel = [&](std::size_t i, int axis) { return x[CableBlock::velocity_index(i, axis)]; };
+  const double dx = pos(n - 1, 0) - pos(0, 0), dz = pos(n - 1, 2) - pos(0, 2);
   const double drag = 0.5 * rho * clump.drag_coefficient * clump.drag_area_m2 * u * u;
   const double weight = (clump.mass_kg - rho * clump.volume_m3) * g;
   const double expected = drag / weight;
   std::printf("current: tan(theta) %.6f vs %.6f (bottom velocity %.2e %.2e m/s)\n", dx / -dz,
-              expected, x[3 * n + n - 1], x[5 * n + n - 1]);
+              expected, vel(n - 1, 0), vel(n - 1, 2));
   // 0.1 %: the state is at rest to ~1e-6 m/s, so only the settling residue remains.
   EXPECT_NEAR(dx / -dz, expected, 1e-3 * expected);
   // Straight: the middle node lies on the chord.
   const std::size_t m = n / 2;
-  const double frac = (x[2 * n + m] - x[2 * n]) / dz;
-  EXPECT_NEAR(x[m], x[0] + frac * dx, 1e-3);
+  const double frac = (pos(m, 2) - pos(0, 2)) / dz;
+  EXPECT_NEAR(pos(m, 0), pos(0, 0) + frac * dx, 1e-3);
 }
 
 }  // namespace

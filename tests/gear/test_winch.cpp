@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "gear/cable_block.hpp"
 #include "tests/gear/cable_test_util.hpp"
@@ -30,7 +31,8 @@ CableParams pot_line(double speed) {
   return p;
 }
 
-TEST(Winch, HaulingFollowsSpeedAccountsMassAndKeepsTensionSmooth) {
+// dt 0: 0.8 x the rk4 stable step.
+void check_hauling(const std::string& method, double dt) {
   const double v = 0.5;
   auto water = std::make_shared<testing::UniformCurrentWater>();
   core::System sys;
@@ -45,7 +47,8 @@ TEST(Winch, HaulingFollowsSpeedAccountsMassAndKeepsTensionSmooth) {
   double prev_t = std::nan(""), prev_n = 31, last_tension = 0.0;
   double worst_jump_removal = 0.0, worst_jump_other = 0.0;
   int removals = 0;
-  testing::run_rk4(sys, x, 0.8 * cable.stable_step_limit(), 17.0, [&](double t) {
+  if (dt == 0) dt = 0.8 * cable.stable_step_limit();
+  testing::run_fixed(sys, x, method, dt, 17.0, [&](double t) {
     const double tension = testing::output(sys, 0, "top_tension")[0];
     const double n = testing::output(sys, 0, "node_count")[0];
     const double len = testing::output(sys, 0, "unstretched_length")[0];
@@ -54,13 +57,16 @@ TEST(Winch, HaulingFollowsSpeedAccountsMassAndKeepsTensionSmooth) {
     const double hauled_length = v * std::max(0.0, t - 5.0);
     // Unstretched length follows the winch; merges change it only by the strain difference of
     // the two merged segments times the short one's length (< 1e-3 m here).
-    EXPECT_NEAR(len, l0 - hauled_length, 2e-3) << "t = " << t;
+    // The winch starts with a jump in speed; the step across it integrates the jump with an
+    // error of up to v dt (1e-2 m at 20 ms), which stays in the bookkeeping afterwards.
+    const double tol = std::max(2e-3, v * dt);
+    EXPECT_NEAR(len, l0 - hauled_length, tol) << "t = " << t;
     // First removal after 0.5 m, then one per nominal metre (+-1 for event granularity).
     EXPECT_NEAR(n, 31 - std::floor(hauled_length + 0.5), 1.0) << "t = " << t;
     // Mass conservation: what left the line is what the winch took.
     EXPECT_NEAR(m0 - mass, hauled, 1e-9 * m0) << "t = " << t;
     // And it is the rope's mass per length times the hauled length (merge corrections tiny).
-    EXPECT_NEAR(hauled, 0.5 * hauled_length, 2e-3) << "t = " << t;
+    EXPECT_NEAR(hauled, 0.5 * hauled_length, std::max(2e-3, 0.5 * v * dt)) << "t = " << t;
     if (!std::isnan(prev_t) && t > 6.0) {
       const double jump = std::abs(tension - last_tension);
       if (n != prev_n) {
@@ -77,11 +83,18 @@ TEST(Winch, HaulingFollowsSpeedAccountsMassAndKeepsTensionSmooth) {
   sys.evaluate_outputs(17.0, x);
   const double tension = testing::output(sys, 0, "top_tension")[0];
   std::printf(
-      "winch: %d removals, worst tension jump at removal %.4f N, elsewhere %.4f N, T %.2f N\n",
-      removals, worst_jump_removal, worst_jump_other, tension);
+      "winch (%s, dt %.3g s): %d removals, worst tension jump at removal %.4f N, elsewhere "
+      "%.4f N, T %.2f N\n",
+      method.c_str(), dt, removals, worst_jump_removal, worst_jump_other, tension);
   EXPECT_GE(removals, 5);
   // Smooth: a removal moves the top tension by under 1 % of its value.
   EXPECT_LT(worst_jump_removal, 0.01 * tension);
+}
+
+TEST(Winch, HaulingFollowsSpeedAccountsMassAndKeepsTensionSmooth) { check_hauling("rk4", 0.0); }
+
+TEST(Winch, HaulingWithImexFollowsSpeedAccountsMassAndKeepsTensionSmooth) {
+  check_hauling("imex_ark324", 0.02);
 }
 
 TEST(Winch, PayingOutInsertsNodes) {
