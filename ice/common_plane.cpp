@@ -1,5 +1,6 @@
 #include "ice/common_plane.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -121,9 +122,56 @@ void plane_basis(const Vec3& n, Vec3& u, Vec3& w) {
   w = n.cross(u);
 }
 
-// Contact area and point from the two sections (polygons in the plane basis u, w).
+// The local extent of a body along n near the common plane, for the depth weighting: the plane
+// of its face most nearly parallel to the common plane (its contact face), if that face is
+// within about 30 degrees of the plane, else flat (the body meets the plane with a corner or an
+// edge, whose section is symmetric about the contact). Between cos = 0.8 and 0.9 the two blend
+// linearly, so the point moves continuously when a face turns past the threshold.
+struct ContactFace {
+  Vec3 normal = Vec3::Zero();
+  double offset = 0.0, inv_cos = 0.0, weight = 0.0;
+  // sign +1: the face of body A facing along n (max n_f . n); -1: B's face facing against n.
+  void pick(const PosedPolyhedron& p, const Vec3& n, double sign) {
+    double best = -2.0;
+    int f_best = -1;
+    for (int f = 0; f < p.num_faces; ++f) {
+      const double c = sign * p.face_normal[f].dot(n);
+      if (c > best) {
+        best = c;
+        f_best = f;
+      }
+    }
+    weight = std::clamp((best - 0.8) / 0.1, 0.0, 1.0);
+    if (weight > 0.0) {
+      normal = p.face_normal[f_best];
+      offset = p.face_offset[f_best];
+      inv_cos = 1.0 / normal.dot(n);
+    }
+  }
+  // Signed distance along n from the point x on the plane to this face (planar), blended with
+  // the flat value `flat` (the support plane's distance from the common plane).
+  double extent(const Vec3& x, double flat) const {
+    if (weight == 0.0) return flat;
+    const double planar = (offset - normal.dot(x)) * inv_cos;
+    return flat + weight * (planar - flat);
+  }
+};
+
+// Contact area and point from the two sections (polygons in the plane basis u, w). The point is
+// the centre of the overlap volume projected on the plane: the centroid of the intersection
+// weighted by the local overlap depth delta(x) = top_A(x) - bottom_B(x) along n, with top_A and
+// bottom_B the contact faces' planes (ContactFace), integrated exactly over the polygon (delta is
+// linear). This is the
+// centre of pressure of a normal pressure proportional to the local overlap (a Winkler layer,
+// the elastic-foundation contact model, Johnson 1985 "Contact Mechanics" sec. 5.9), the point at
+// which the volume-based contact force acts (Feng, Han & Owen 2012, "Energy-conserving contact
+// interaction models for arbitrarily shaped discrete elements", CMAME 205-208:169). Unlike the
+// plain area centroid it moves towards the deeper side when a resting face tilts, giving the
+// restoring moment (k / A_c) J theta of a face contact. a == nullptr: body A is a hull triangle,
+// whose extent along n is its own plane at offset top_a_plane.
 void contact_region(const P2* pa, int na, const P2* pb, int nb, const Vec3& n, const Vec3& u,
-                    const Vec3& w, const Vec3& fallback, CommonPlaneResult& r) {
+                    const Vec3& w, const Vec3& fallback, const PosedPolyhedron* a,
+                    double top_a_plane, const PosedPolyhedron& b, CommonPlaneResult& r) {
   std::array<P2, 2 * kMaxSectionPoints> inter;
   const int ni = (na >= 3 && nb >= 3) ? clip_convex(pa, na, pb, nb, inter.data()) : 0;
   P2 c{0.0, 0.0};
@@ -136,6 +184,38 @@ void contact_region(const P2* pa, int na, const P2* pb, int nb, const Vec3& n, c
     if (m == 0) c = P2{u.dot(fallback), w.dot(fallback)};  // round-off only: no crossing found
     for (int i = 0; i < na; ++i) c = P2{c.u + pa[i].u / m, c.w + pa[i].w / m};
     for (int i = 0; i < nb; ++i) c = P2{c.u + pb[i].u / m, c.w + pb[i].w / m};
+  } else {
+    // Local overlap depth delta = top_A - bottom_B at each vertex of the intersection, from the
+    // two contact faces' planes. The plane bisects the overlap, so the support planes lie at
+    // +/- d/2 from it.
+    ContactFace fa, fb;
+    if (a != nullptr) fa.pick(*a, n, 1.0);
+    fb.pick(b, n, -1.0);
+    const double half = 0.5 * r.depth_m;
+    const double top_flat = a != nullptr ? half : top_a_plane - r.plane_offset_m;
+    const Vec3 o = r.plane_offset_m * n;
+    std::array<double, 2 * kMaxSectionPoints> depth;
+    for (int i = 0; i < ni; ++i) {
+      const Vec3 p = o + inter[i].u * u + inter[i].w * w;
+      depth[i] = std::max(0.0, fa.extent(p, top_flat) - fb.extent(p, -half));
+    }
+    // Fan triangles from vertex 0 with depth linear on each: int delta dA = T (d0 + d1 + d2) / 3
+    // and int delta x dA = T/12 [(d0 + d1 + d2)(x0 + x1 + x2) + d0 x0 + d1 x1 + d2 x2] (the
+    // linear-triangle mass matrix, int phi_i phi_j dA = T (1 + delta_ij) / 12). Exact for a face
+    // contact, where delta is linear over the whole region.
+    double vol = 0.0, mu = 0.0, mw = 0.0;
+    for (int i = 1; i + 1 < ni; ++i) {
+      const P2& p0 = inter[0];
+      const P2& p1 = inter[i];
+      const P2& p2 = inter[i + 1];
+      const double t = 0.5 * cross2(p0, p1, p2);
+      const double d0 = depth[0], d1 = depth[i], d2 = depth[i + 1];
+      const double ds = d0 + d1 + d2;
+      vol += t * ds / 3.0;
+      mu += t / 12.0 * (ds * (p0.u + p1.u + p2.u) + d0 * p0.u + d1 * p1.u + d2 * p2.u);
+      mw += t / 12.0 * (ds * (p0.w + p1.w + p2.w) + d0 * p0.w + d1 * p1.w + d2 * p2.w);
+    }
+    if (vol > 1e-12 * area * r.depth_m) c = P2{mu / vol, mw / vol};
   }
   r.area_m2 = area;
   r.point = r.plane_offset_m * n + c.u * u + c.w * w;
@@ -238,7 +318,8 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
   // or the cut through its penetrating corner or edge.
   const int npa = plane_section(a, sa.data(), r.plane_offset_m, u, w, pa.data());
   const int npb = plane_section(b, sb.data(), r.plane_offset_m, u, w, pb.data());
-  contact_region(pa.data(), npa, pb.data(), npb, n, u, w, 0.5 * (a.centre + b.centre), r);
+  contact_region(pa.data(), npa, pb.data(), npb, n, u, w, 0.5 * (a.centre + b.centre), &a, 0.0, b,
+                 r);
   return r;
 }
 
@@ -268,7 +349,7 @@ CommonPlaneResult common_plane_triangle(const Vec3& t0, const Vec3& t1, const Ve
   support_values(b, n, sb.data());
   // B's cross-section by the common plane, clipped to the triangle.
   const int nb = plane_section(b, sb.data(), r.plane_offset_m, u, w, pb.data());
-  contact_region(tri.data(), 3, pb.data(), nb, n, u, w, b.centre, r);
+  contact_region(tri.data(), 3, pb.data(), nb, n, u, w, b.centre, nullptr, ha, b, r);
   r.in_contact = r.area_m2 > 0.0;
   return r;
 }

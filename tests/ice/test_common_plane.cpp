@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/convex_polyhedron.hpp"
 #include "core/errors.hpp"
@@ -201,6 +202,38 @@ TEST(CommonPlane, FaceToFaceBoxesGiveExactDepthAreaAndPoint) {
   // Overlap of the faces: y in [-0.2, 0.5], z in [0.2, 1.0].
   EXPECT_NEAR(r.area_m2, 0.7 * 0.8, 1e-13);
   EXPECT_LT((r.point - Vec3(0.495, 0.15, 0.6)).norm(), 1e-13);
+}
+
+TEST(CommonPlane, TiltedFaceContactPointIsTheOverlapVolumeCentroid) {
+  // A 1.5 m square, 0.5 m thick box tilted by theta about y, resting on a 10 m slab. The overlap
+  // depth under B's bottom face is linear, delta(x) = d0 + (x - x_c) tan(theta) (x_c below B's
+  // bottom centre), so the depth-weighted centroid is shifted towards the deeper side by
+  // tan(theta) Lc^2 / (12 d0), Lc = L cos(theta) the face's projected length: the centre of
+  // pressure of a linear-pressure face contact. The plain area centroid would stay at x_c.
+  const double L = 1.5, t = 0.5, theta = 2e-4, d0 = 1e-3;
+  const ConvexPolyhedron slab = ConvexPolyhedron::from_prism(square(5.0), -1.0, 0.0);
+  const ConvexPolyhedron box = ConvexPolyhedron::from_prism(square(0.5 * L), -0.5 * t, 0.5 * t);
+  Pose pb;
+  pb.orientation = core::Quat(Eigen::AngleAxisd(theta, Vec3::UnitY()));
+  pb.position = Vec3(0.0, 0.0, 0.5 * t * std::cos(theta) - d0);
+  PosedPolyhedron a, b;
+  slab.transform_into(Pose{}, a);
+  box.transform_into(pb, b);
+  const CommonPlaneResult r = common_plane(a, b);
+  ASSERT_TRUE(r.in_contact);
+  EXPECT_NEAR(r.normal.z(), 1.0, 1e-14);
+  const double lc = L * std::cos(theta);
+  const double x_c = -0.5 * t * std::sin(theta);
+  // Rotation about +y lowers the +x side: the deeper side is +x.
+  const double shift = std::tan(theta) * lc * lc / (12.0 * d0);  // 0.0375 m
+  // The section by the plane d/2 below the slab's top also cuts B's tilted side faces, which
+  // moves the outline by O(theta d) = 1e-7 m: far below the 1e-6 m tolerance.
+  EXPECT_NEAR(r.point.x(), x_c + shift, 1e-6);
+  EXPECT_NEAR(r.point.y(), 0.0, 1e-12);
+  // The area centroid is not the contact point any more, but the area is unchanged.
+  EXPECT_NEAR(r.area_m2, lc * L, 1e-6);
+  std::printf("[ measured ] tilted face: point shift %.9f m, analytic %.9f m\n", r.point.x() - x_c,
+              shift);
 }
 
 TEST(CommonPlane, CornerIntoFaceAreaGrowsAsDepthSquared) {

@@ -233,12 +233,11 @@ TEST(ContactVerification, InclinedPlaneSlidesAboveTheFrictionAngleWithAnalyticAc
 
 TEST(ContactVerification, StackAtRestStaysAtRestFor1e5Steps) {
   // A 2 m x 2 m x 0.5 m floe on a fixed horizontal panel, a 1.5 m x 1.5 m x 0.5 m floe on it,
-  // gravity, no water, started at the static overlaps. Translation only: a resting box under a
-  // single-point face contact has no rotational stiffness while its whole face stays in the
-  // section (the point is the section's centroid, not the centre of pressure), and the support
-  // point swinging below the centre of mass makes the tilt unstable (docs/contact.md, "Known
-  // limitations"); in water the hydrostatic restoring moment stabilises it. 1e5 RK4 steps of 1 ms
-  // (100 s, 2 ms is the stable limit with the 0.2 safety factor): nothing may creep or gain energy.
+  // gravity, no water, started at the static overlaps, free to translate and rotate. The contact
+  // point is the overlap-volume centroid (depth-weighted), so a tilt of either face shifts it to
+  // the deeper side and the face contact has rotational stiffness (k / A_c) J. 1e5 RK4 steps of
+  // 1 ms (100 s, 2 ms is the stable limit with the 0.2 safety factor): nothing may creep, tip or
+  // gain energy.
   const double k = 1e7, c = 1e5;
   const double ma = kRhoIce * 2 * 2 * 0.5, mb = kRhoIce * 1.5 * 1.5 * 0.5;
   ice::ContactPipeline pipe({box_shape(2, 2, 0.5), box_shape(1.5, 1.5, 0.5)}, {ma, mb},
@@ -254,7 +253,7 @@ TEST(ContactVerification, StackAtRestStaysAtRestFor1e5Steps) {
   std::string why;
   ASSERT_GT(pipe.stable_step_s(&why), 1e-3) << why;
   core::System sys;
-  auto* block = new ContactBodiesBlock(pipe, floes, {TestHullMotion{}}, kG, true);
+  auto* block = new ContactBodiesBlock(pipe, floes, {TestHullMotion{}}, kG, false);
   sys.add(std::unique_ptr<core::Block>(block));
   sys.finalize();
   double max_drift = 0.0, max_kinetic = 0.0, max_angle = 0.0;
@@ -281,6 +280,43 @@ TEST(ContactVerification, StackAtRestStaysAtRestFor1e5Steps) {
   EXPECT_LT(max_angle, 1e-9);
   EXPECT_LT(max_kinetic, 1e-12);
   std::printf("rest: drift %.3g m, kinetic %.3g J over %ld steps\n", max_drift, max_kinetic, steps);
+}
+
+TEST(ContactVerification, TiltedFloeOnAFloeRightsItselfInsteadOfTipping) {
+  // The stack of the rest test with the upper floe started 2 mrad out of level (about x) and the
+  // lower one held by its panel. With the depth-weighted contact point the face contact has the
+  // rotational stiffness k_r = (k / A_c) J, J = a^4 / 12 the face's second moment (a = 1.5 m),
+  // about the contact point 0.25 m below the upper floe's centre: the tilt must oscillate and
+  // decay (normal damping acts at the same point), never grow. With the area centroid as the
+  // point the same stack tipped by 0.6 rad within 100 s (docs/contact.md).
+  const double k = 1e7, c = 1e5;
+  const double ma = kRhoIce * 2 * 2 * 0.5, mb = kRhoIce * 1.5 * 1.5 * 0.5;
+  ice::ContactPipeline pipe({box_shape(2, 2, 0.5), box_shape(1.5, 1.5, 0.5)}, {ma, mb},
+                            {box_inertia(ma, 2, 2, 0.5), box_inertia(mb, 1.5, 1.5, 0.5)},
+                            vep_settings(k, c, 1e12, 5e6, 0.3));
+  pipe.add_hull(big_triangle(core::Quat::Identity()));
+  const double da = (ma + mb) * kG / k, db = mb * kG / k;
+  const double za = 0.25 - da, zb = za + 0.25 - db + 0.25;
+  const double tilt0 = 2e-3;
+  std::vector<TestFloe> floes{
+      {Vec3(0.0, 0.0, za), core::Quat::Identity(), Vec3::Zero(), ma, box_inertia(ma, 2, 2, 0.5)},
+      {Vec3(0.0, 0.0, zb), core::Quat(Eigen::AngleAxisd(tilt0, Vec3::UnitX())), Vec3::Zero(), mb,
+       box_inertia(mb, 1.5, 1.5, 0.5)}};
+  core::System sys;
+  auto* block = new ContactBodiesBlock(pipe, floes, {TestHullMotion{}}, kG, false);
+  sys.add(std::unique_ptr<core::Block>(block));
+  sys.finalize();
+  double max_angle = 0.0, last_angle = 0.0;
+  const long steps = 10000;  // 10 s; the rocking period is about 0.03 s
+  testing::run_rk4(sys, 1e-3, steps, [&](double, const std::vector<double>& s) {
+    last_angle = ContactBodiesBlock::orientation(s, 1).angularDistance(core::Quat::Identity());
+    max_angle = std::max(max_angle, last_angle);
+  });
+  // The rocking keeps within its initial amplitude (plus the small dip of the start) and damps.
+  EXPECT_LT(max_angle, 1.5 * tilt0);
+  EXPECT_LT(last_angle, 0.1 * tilt0);
+  std::printf("tilted stack: max tilt %.3g rad, after 10 s %.3g rad (start %.3g)\n", max_angle,
+              last_angle, tilt0);
 }
 
 TEST(ContactVerification, HullThroughFloesForceZeroBeforeContactAndPanelImpulsesSum) {
