@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "core/prescribed_motion_block.hpp"
 #include "core/rigid_body_block.hpp"
 
 namespace icesim::core {
@@ -35,6 +36,12 @@ void register_core_blocks(BlockRegistry& registry) {
   registry.add("rigid_body", "a free 6-DOF rigid body (Newton-Euler, quaternion attitude)",
                [](const std::string& name, const ParamReader& r, BuildContext&) {
                  return std::make_unique<RigidBodyBlock>(name, RigidBodyBlock::Params::read(r));
+               });
+  registry.add("prescribed_motion",
+               "a body moving kinematically at constant velocity (and yaw rate) from a pose",
+               [](const std::string& name, const ParamReader& r, BuildContext&) {
+                 return std::make_unique<PrescribedMotionBlock>(
+                     name, PrescribedMotionBlock::Params::read(r));
                });
 }
 
