@@ -247,6 +247,14 @@ struct Search {
   }
 };
 
+// A separated pair: the separating axis found (normal) and the gap along it (-depth), so callers
+// can cache the axis and test it first next time.
+CommonPlaneResult& separated(const Search& s, CommonPlaneResult& r) {
+  r.normal = s.best_n;
+  r.depth_m = -s.best_gap;
+  return r;
+}
+
 }  // namespace
 
 CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& b,
@@ -267,12 +275,13 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
   const double cone = options.warm_cone_cos;
   // An edge direction e can enter a candidate e x e' within the cone only if |e . n0| <= sin.
   const double edge_band = std::sqrt(std::max(0.0, 1.0 - cone * cone));
-  if (warm && s.consider(n0)) return r;
+  if (warm && s.consider(n0)) return separated(s, r);
   for (int f = 0; f < a.num_faces; ++f) {
-    if ((!warm || a.face_normal[f].dot(n0) >= cone) && s.consider_face_a(f)) return r;
+    if ((!warm || a.face_normal[f].dot(n0) >= cone) && s.consider_face_a(f)) return separated(s, r);
   }
   for (int f = 0; f < b.num_faces; ++f) {
-    if ((!warm || -b.face_normal[f].dot(n0) >= cone) && s.consider_face_b(f)) return r;
+    if ((!warm || -b.face_normal[f].dot(n0) >= cone) && s.consider_face_b(f))
+      return separated(s, r);
   }
   std::array<int, core::kMaxPolyEdgeDirections> ea, eb;
   int na = 0, nb = 0;
@@ -295,7 +304,7 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
         n = -n;  // orient from A to B by the centre-to-centre vector (Gottschalk et al. 1996)
       }
       n /= std::sqrt(len2);
-      if (s.consider(n)) return r;
+      if (s.consider(n)) return separated(s, r);
     }
   }
   const Vec3 n = s.best_n;

@@ -17,7 +17,8 @@ namespace icesim::ice {
 struct CommonPlaneResult {
   bool in_contact = false;
   double depth_m = 0.0;  // overlap d > 0 in contact; otherwise -gap (<= 0) or 0 if unknown
-  double area_m2 = 0.0;  // contact area A_c projected on the common plane
+  // When separated, normal is the separating axis found and -depth_m the gap along it.
+  double area_m2 = 0.0;                     // contact area A_c projected on the common plane
   core::Vec3 normal = core::Vec3::UnitX();  // unit, from A to B (the push on B is +normal)
   core::Vec3 point = core::Vec3::Zero();    // centroid of the contact region, on the plane
   double plane_offset_m = 0.0;              // the common plane is {x : normal . x = offset}

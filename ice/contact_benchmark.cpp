@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <ctime>
 #include <numbers>
 #include <random>
@@ -33,8 +34,10 @@ std::string ContactBenchmarkResult::report() const {
   o << "floes: " << floes << ", concentration: " << concentration << ", steps: " << steps
     << ", step: " << step_s << " s, wall: " << wall_s << " s, cpu: " << cpu_s << " s\n";
   o << "ns per floe-step (per core): " << ns_per_floe_step << "\n";
-  o << "candidate pairs per step: " << mean_candidate_pairs
-    << ", contacts per step: " << mean_contacts << "\n";
+  const double nf = static_cast<double>(std::max<std::size_t>(floes, 1));
+  o << "candidate pairs per floe-step: " << mean_candidate_pairs / nf
+    << ", contacts per floe-step: " << mean_contacts / nf << " (per step: " << mean_candidate_pairs
+    << " candidates, " << mean_contacts << " contacts)\n";
   // Phase timers are wall-clock: shares of the wall time.
   auto pct = [&](double s) { return 100.0 * s / std::max(wall_s, 1e-300); };
   o << "time split: pose " << pct(pose_s) << " %, broadphase " << pct(broadphase_s)
@@ -73,8 +76,57 @@ ContactBenchmarkResult run_contact_benchmark(std::size_t n_floes, double concent
   shapes.reserve(n);
   std::mt19937_64 rng(12345);
   auto uniform = [&](double a, double b) { return a + (b - a) * uniform01(rng()); };
+  // Compaction: the generator shrinks every power-diagram cell about its centroid by the same
+  // factor s = sqrt(c) (cell areas within 1e-3 of their targets, docs/ice_field.md), so scaling
+  // the floe positions about the field centre by s turns the floes back into the scaled cells,
+  // which tile the scaled rectangle: every floe touches its neighbours (to a few mm). A pack
+  // pushed together against a boundary, as in a coastal or ridging field.
+  const double sigma = std::sqrt(gen.stats.achieved_concentration);
+  const double cx = 0.5 * fp.width_m, cy = 0.5 * fp.length_m;
+  // Confinement keeps the pack together: a body force towards the centre, linear in the
+  // distance (a harmonic pressure), 0.01 m/s^2 at the pack's edge.
+  const double half = 0.5 * sigma * fp.width_m;
+  const double confine_per_s2 = 0.01 / half;
+  // Spatial order: floes sorted by the Morton (Z-order) code of their centroid, so that floes
+  // near in space are near in memory (states, shapes, history) and the narrowphase's neighbour
+  // accesses stay in cache at any N (Morton 1966; the usual locality sort of particle codes).
+  std::vector<std::uint64_t> code(n);
+  {
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    std::vector<core::Vec2> c(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const core::Polygon2 o = gen.field.outline(i);
+      core::Vec2 m = core::Vec2::Zero();
+      for (const core::Vec2& v : o) m += v / static_cast<double>(o.size());
+      c[i] = m;
+      x0 = std::min(x0, m.x());
+      y0 = std::min(y0, m.y());
+      x1 = std::max(x1, m.x());
+      y1 = std::max(y1, m.y());
+    }
+    const auto spread = [](std::uint64_t v) {  // interleave: bit k goes to bit 2k
+      v &= 0xffffffffull;
+      v = (v | (v << 16)) & 0x0000ffff0000ffffull;
+      v = (v | (v << 8)) & 0x00ff00ff00ff00ffull;
+      v = (v | (v << 4)) & 0x0f0f0f0f0f0f0f0full;
+      v = (v | (v << 2)) & 0x3333333333333333ull;
+      v = (v | (v << 1)) & 0x5555555555555555ull;
+      return v;
+    };
+    const double scale = 65535.0 / std::max({x1 - x0, y1 - y0, 1e-9});
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto qx = static_cast<std::uint64_t>((c[i].x() - x0) * scale);
+      const auto qy = static_cast<std::uint64_t>((c[i].y() - y0) * scale);
+      code[i] = spread(qx) | (spread(qy) << 1);
+    }
+  }
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return code[a] < code[b]; });
   for (std::size_t i = 0; i < n; ++i) {
-    const FloeShape s(gen.field.outline(i), gen.field.thickness_m(i), kRhoIce);
+    const std::size_t g = order[i];
+    const FloeShape s(gen.field.outline(g), gen.field.thickness_m(g), kRhoIce);
     const double t = s.thickness_m();
     shapes.push_back(core::ConvexPolyhedron::from_prism(s.outline_m(), -0.5 * t, 0.5 * t));
     mass[i] = s.mass_kg();
@@ -93,13 +145,13 @@ ContactBenchmarkResult run_contact_benchmark(std::size_t n_floes, double concent
     c.topLeftCorner<2, 2>() -= mass[i] * kG * 0.5 * (t - draught) * Eigen::Matrix2d::Identity();
     c_rot[i] = c;
     z_eq[i] = s.free_floating_centre_height_m(kRhoWater);
-    x[i] = s.outline_centroid_m().x();
-    y[i] = s.outline_centroid_m().y();
+    x[i] = cx + sigma * (s.outline_centroid_m().x() - cx);
+    y[i] = cy + sigma * (s.outline_centroid_m().y() - cy);
     z[i] = z_eq[i];
-    // Drift: 0.2 m/s in a random direction, so that floes meet.
+    // Drift: 0.05 m/s in a random direction, so that contacts open, close and slide.
     const double dir = uniform(0.0, 2.0 * std::numbers::pi);
-    vx[i] = 0.2 * std::cos(dir);
-    vy[i] = 0.2 * std::sin(dir);
+    vx[i] = 0.05 * std::cos(dir);
+    vy[i] = 0.05 * std::sin(dir);
   }
   ContactPipeline pipe(shapes, mass, inertia, ContactSettings{}, threads);
   std::string why;
@@ -125,8 +177,8 @@ ContactBenchmarkResult run_contact_benchmark(std::size_t n_floes, double concent
       const Vec3 m_hyd = r * (-c_rot[i] * (r.transpose() * phi));
       const double fz =
           out.fz[i] - c33[i] * (z[i] - z_eq[i]);  // weight and buoyancy balance at z_eq
-      vx[i] += dt * out.fx[i] / mass[i];
-      vy[i] += dt * out.fy[i] / mass[i];
+      vx[i] += dt * (out.fx[i] / mass[i] - confine_per_s2 * (x[i] - cx));
+      vy[i] += dt * (out.fy[i] / mass[i] - confine_per_s2 * (y[i] - cy));
       vz[i] += dt * fz / mass[i];
       const Mat3 ig = r * inertia[i] * r.transpose();
       const Vec3 w(wx[i], wy[i], wz[i]);
@@ -155,7 +207,9 @@ ContactBenchmarkResult run_contact_benchmark(std::size_t n_floes, double concent
       integration_s += std::chrono::duration<double>(Clock::now() - t1).count();
     }
   };
-  for (int k = 0; k < 3; ++k) step(false);  // warm-up: buffers and history table reach size
+  // Settling (untimed): the pack closes its millimetre gaps under the confinement, and the
+  // buffers and the history table reach their size.
+  for (int k = 0; k < 100; ++k) step(false);
   pipe.reset_timers();
   contacts = 0;
   // Core-seconds are the process CPU time (all threads): on a shared machine wall time also

@@ -1,7 +1,8 @@
 #pragma once
 // The contact benchmark behind `icesim bench contact --floes N --concentration C [--steps S]
 // [--threads T]`: a generated field of N floes (10 m nominal, 0.5 m thick, +/-20 %) at
-// concentration C in calm water, with seeded random drift velocities so that floes collide, the
+// concentration C, compacted so that every floe touches its neighbours and held together by a
+// confining body force, in calm water with seeded random drift velocities, the
 // floes' heave, roll and pitch restored by the exact linearised calm-water hydrostatics of a
 // prism, integrated with a fixed step (semi-implicit Euler, one contact evaluation per step).
 // Reports floe-steps per core-second and where the time goes (docs/contact.md, "Benchmark").

@@ -23,6 +23,11 @@ double seconds_since(Clock::time_point t0) {
 // Below this many items a parallel pass costs more in wake-ups than it saves.
 constexpr std::size_t kMinParallelItems = 256;
 
+// A cached separating axis rejects a pair only with a gap above this (m): far above the round-off
+// of the support values (1e-12 m at 1e4 m coordinates), so the full test decides every pair
+// closer than that and the cache cannot change a result.
+constexpr double kAxisMargin = 1e-9;
+
 }  // namespace
 
 ContactPipeline::ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes,
@@ -143,14 +148,44 @@ void ContactPipeline::worker_loop(std::size_t id) {
   }
 }
 
+double ContactPipeline::gap_along(const FloeSoA& floes, std::size_t i, std::size_t j,
+                                  const Vec3& n) const {
+  // Support of a posed convex body along n: c . n + max_v v . (R^T n) over its body-frame
+  // vertices (the support function commutes with the rigid motion).
+  const auto support = [&](std::size_t k, const Vec3& d) {
+    const core::Quat q = floes.pose(k).orientation;  // normalised, as the posing uses it
+    const Vec3 db = q.conjugate() * d;
+    double m = -1e300;
+    for (const Vec3& v : shapes_[k].vertices()) m = std::max(m, v.dot(db));
+    return Vec3(floes.x[k], floes.y[k], floes.z[k]).dot(d) + m;
+  };
+  return -support(j, -n) - support(i, n);  // min_B n.b - max_A n.a
+}
+
 void ContactPipeline::narrow_range(const FloeSoA& floes, double dt_s, std::size_t begin,
                                    std::size_t end, Worker& w) {
   std::uint32_t posed_i = std::numeric_limits<std::uint32_t>::max();
   core::Pose pose_a, pose_b;
   core::Twist twist_a, twist_b;
   w.pair_results.clear();
+  // Cursor into the last run's (i, j)-sorted axes: a merge join, no hashing.
+  const auto before = [](const SeparatingAxis& s, const CandidatePair& p) {
+    return s.i < p.i || (s.i == p.i && s.j < p.j);
+  };
+  auto prev = begin < end
+                  ? std::lower_bound(axes_prev_.begin(), axes_prev_.end(), pairs_[begin], before)
+                  : axes_prev_.end();
   for (std::size_t k = begin; k < end; ++k) {
     const CandidatePair& p = pairs_[k];
+    SeparatingAxis& next = axes_next_[k];
+    next = SeparatingAxis{p.i, p.j, false, Vec3::Zero()};
+    while (prev != axes_prev_.end() && before(*prev, p)) ++prev;
+    if (prev != axes_prev_.end() && prev->i == p.i && prev->j == p.j && prev->separated &&
+        gap_along(floes, p.i, p.j, prev->axis) > kAxisMargin) {
+      next.separated = true;  // still apart along last run's axis
+      next.axis = prev->axis;
+      continue;
+    }
     if (p.i != posed_i) {  // pairs are sorted by i: each A is posed once per run
       posed_i = p.i;
       pose_a = floes.pose(p.i);
@@ -162,7 +197,13 @@ void ContactPipeline::narrow_range(const FloeSoA& floes, double dt_s, std::size_
     const ContactRecord* rec = history_.find(make_pair_key(p.i, p.j));  // low = i: sign +1
     const Vec3* warm = rec != nullptr && rec->has_normal ? &rec->normal : nullptr;
     const CommonPlaneResult cp = common_plane(w.posed_a, w.posed_b, warm);
-    if (!cp.in_contact || !(cp.depth_m > 0.0)) continue;
+    if (!cp.in_contact || !(cp.depth_m > 0.0)) {
+      if (cp.depth_m < 0.0) {  // a separating axis: test it first next time
+        next.separated = true;
+        next.axis = cp.normal;
+      }
+      continue;
+    }
     twist_b = floes.twist(p.j);
     const BodyState a{&pose_a, &twist_a, mass_kg_[p.i], radius_m_[p.i]};
     const BodyState b{&pose_b, &twist_b, mass_kg_[p.j], radius_m_[p.j]};
@@ -261,8 +302,10 @@ void ContactPipeline::run(const FloeSoA& floes, std::span<const core::Pose> hull
   timers_.broadphase_s += seconds_since(t0);
 
   t0 = Clock::now();
+  axes_next_.resize(pairs_.size());
   parallel(pairs_.size(),
            [&](std::size_t b, std::size_t e, Worker& w) { narrow_range(floes, dt_s, b, e, w); });
+  axes_prev_.swap(axes_next_);
   // Only contacts are kept; workers hold contiguous pair ranges, so concatenating their lists in
   // worker order keeps the (i, j) order.
   results_.clear();

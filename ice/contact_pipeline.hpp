@@ -130,6 +130,17 @@ class ContactPipeline {
     ContactForce force;                      // on A
     double slip_speed_m_s = 0.0;
   };
+  // Separating-axis cache (a cheap rejection for candidate pairs that do not touch): for each
+  // candidate pair of the last run, in (i, j) order, the axis that separated it (global frame).
+  // It is a hint only: a gap > 0 along any axis proves separation, so results do not depend on it.
+  struct SeparatingAxis {
+    std::uint32_t i = 0, j = 0;
+    bool separated = false;
+    core::Vec3 axis = core::Vec3::Zero();
+  };
+  // Gap along the global axis n between floes i and j (> 0: proven apart) from the body-frame
+  // vertices and the poses: no posing of the full polyhedra.
+  double gap_along(const FloeSoA& floes, std::size_t i, std::size_t j, const core::Vec3& n) const;
   struct Worker {
     core::PosedPolyhedron posed_a, posed_b;
     std::vector<std::uint32_t> triangles, stamp;
@@ -158,6 +169,7 @@ class ContactPipeline {
   DefaultBroadphase broadphase_;
   std::vector<double> sx_, sy_, sz_, sr_;  // sphere SoA
   std::vector<CandidatePair> pairs_;
+  std::vector<SeparatingAxis> axes_prev_, axes_next_;  // last run's pairs; this run's (per pair)
   std::vector<PairResult> results_;  // floe-floe contacts of the last run, in (i, j) order
   std::vector<std::uint32_t> hull_candidates_;
   std::vector<PairResult> hull_results_;  // all hull contacts of the last run, in order
