@@ -13,6 +13,7 @@
 #include "core/integrator.hpp"
 #include "core/prescribed_motion_block.hpp"
 #include "core/scenario.hpp"
+#include "core/simulation.hpp"
 #include "core/system.hpp"
 #include "core/triangle_mesh.hpp"
 #include "hydro/sea_state.hpp"
@@ -262,6 +263,22 @@ connections:
       "[ measured ] hull: first contact %.2f s (bound %.2f s), peak %.4g N, in contact "
       "%ld of %ld steps after, impulse x %.4g N s\n",
       first, t_bound, peak, nonzero_after, after, impulse_x);
+}
+
+TEST(IceFieldContact, ShippedHullThroughIceExampleLoadsAndRuns) {
+  const core::BlockRegistry reg = registry();
+  core::Scenario sc = core::load_scenario(
+      std::string(ICESIM_SOURCE_DIR) + "/scenarios/examples/hull_through_ice.yaml",
+      {"simulation.duration=0.5"}, reg);
+  const core::RunSummary r = core::run_simulation(*sc.system, sc.settings, nullptr, nullptr);
+  EXPECT_FALSE(r.stopped_early) << r.stop_message;
+  EXPECT_NEAR(r.end_time_s, 0.5, 1e-12);
+  const auto& ice_block =
+      dynamic_cast<const ice::IceFieldBlock&>(sc.system->block(sc.system->find("ice")));
+  EXPECT_GT(ice_block.floe_count(), 20u);
+  EXPECT_EQ(ice_block.contact()->hull(0).triangle_count(), 1352u);
+  // The bow starts 1.9 m behind the field: no ice load in the first 0.5 s.
+  EXPECT_EQ(ice_block.contact()->committed_output().hull_wrench[0].force.norm(), 0.0);
 }
 
 TEST(PrescribedMotion, PoseAndTwistAreClosedFormInTime) {
