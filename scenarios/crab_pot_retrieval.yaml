@@ -24,7 +24,7 @@ simulation:
   seed: 1
   integrator:
     method: heun
-    step: 0.01          # s
+    step: 0.01          # s: below the contact limit of the lightest floes and the cable's axial limit
 environment:
   water: {depth: 100}   # m
   waves:
@@ -65,11 +65,13 @@ blocks:
     drag_coefficient: 1.0
     vertical_drag_coefficient: 1.0
     skin_friction_coefficient: 0.0055
+    hydro_model: local_plane  # small floes in long waves: one kinematics point per floe (docs/floes.md)
     panel_size: 0
     hydro_interval: 0.1       # s: floe wave loads updated at 10 Hz, hydrostatics corrected
     drift_velocity: [-0.221, 0.117]
     record_states: false      # 13 values per floe at 50 Hz would be ~0.7 GB; the loads are kept
     contact:
+      safety_factor: 0.35  # of 2/omega: heun with contact damping is stable there (docs/contact.md)
       ice_ice: {law: viscoelastic_plastic, normal_stiffness: 1.0e7, normal_damping: 2.0e5,
                 compressive_strength: 2.0e6, tangential_stiffness: 5.0e6, friction: 0.3}
       ice_hull: {law: viscoelastic_plastic, normal_stiffness: 1.0e7, normal_damping: 2.0e5,
@@ -82,13 +84,49 @@ blocks:
     stop_when_empty: {regions: [approach, starboard], after: 20}  # s: stop once the ice has passed
   - type: cable
     name: gear
+    # The pot string (REFERENCES.md sec. 5): 10 m rope segments with a heavier, shorter 2 m section
+    # for each of 16 pots (60 kg each, 40 m apart), 792 m in all: enough for the slowest case
+    # (1.0 m/s for about 560 s). It starts as a straight line from the crane tip towards the seabed
+    # ahead and settles onto the bed in the first minute. Rope stiffness and segment length keep
+    # the explicit axial limit (icesim check prints it) above the contact step.
     sections:
-      - {segments: 40, segment_length: 5.0, mass_per_length: 0.5, diameter: 0.02, ea: 4.0e5,
-         internal_damping: 400, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
+      - {segments: 12, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}  # the riser from the crane tip to the first pot
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 1
+      - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 2
+      - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 3
+      - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 4
+      - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 5
+      - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 6
+      - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 7
+      - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 8
+      - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 9
+      - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 10
+      - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 11
+      - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 12
+      - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 13
+      - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 14
+      - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 15
+      - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 16
+      - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
     top: {end: attached, attachment_point: [10.0, -8.0, 7.2], position: [10.0, -8.0, 7.2]}
-    bottom: {end: free, position: [160.0, -8.0, -99.0]}
-    seabed: {enabled: true, stiffness: 1.0e5, damping: 1.0e3, friction: 0.5, friction_velocity: 0.05}
-    winch: {speed: 1.5, start_time: 0.0, minimum_segments: 2}
+    bottom: {end: free, position: [778.9, -8.0, -99.0]}
+    seabed: {enabled: true, stiffness: 1.0e5, damping: 2.0e3, friction: 0.5, friction_velocity: 0.05}
+    winch: {speed: 1.5, start_time: 0.0, remove_fraction: 0.8, insert_fraction: 1.9, minimum_segments: 2}
 connections:
   - {from: ship.pose, to: ice.hull_pose}
   - {from: ship.twist, to: ice.hull_twist}
