@@ -88,6 +88,25 @@ void apply_overrides(YAML::Node& doc, const std::vector<std::string>& overrides,
           YAML::Node next = cur[static_cast<std::size_t>(p.index)];
           cur.reset(next);
         }
+      } else if (cur.IsSequence()) {
+        // blocks.<name>.key: a list of mappings is addressed by an element's `name:` (a block
+        // without one is named after its `type:`, as load_scenario_text names it).
+        std::size_t found = cur.size();
+        for (std::size_t k = 0; k < cur.size() && found == cur.size(); ++k) {
+          const YAML::Node e = cur[k];
+          if (!e.IsMap()) continue;
+          const YAML::Node n = e["name"] ? e["name"] : e["type"];
+          if (n && n.IsScalar() && n.Scalar() == p.key) found = k;
+        }
+        if (found == cur.size())
+          throw InputError(where + ": " + walked + " has no entry named '" + p.key + "'");
+        walked += "[" + std::to_string(found) + "]";
+        if (last) {
+          cur[found] = value_node;
+        } else {
+          YAML::Node next = cur[found];
+          cur.reset(next);
+        }
       } else {
         if (cur.IsDefined() && !cur.IsNull() && !cur.IsMap())
           throw InputError(where + ": " + walked + " is not a mapping");

@@ -22,7 +22,8 @@ struct Scenario {
   std::string description;
 };
 
-// Applies "key.path=value" overrides (paths like blocks[0].mass) to a parsed document.
+// Applies "key.path=value" overrides to a parsed document. Paths: blocks[0].mass (by index) or
+// blocks.body.mass (a list element by its `name:`, or its `type:` when it has no name).
 void apply_overrides(YAML::Node& doc, const std::vector<std::string>& overrides,
                      ParamSource& source);
 

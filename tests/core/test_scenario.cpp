@@ -101,6 +101,23 @@ TEST(Scenario, OverridesApplyAndAreChecked) {
       "--set blocks[0].size=1: blocks[0].size: unknown key (see docs/scenario.md for the keys)");
 }
 
+TEST(Scenario, OverridesAddressListEntriesByName) {
+  // blocks.<name>.key resolves the block by its `name:`; errors are reported at the index path.
+  const core::Scenario sc =
+      core::load_scenario_text(kGood, "test.yaml", {"blocks.body.mass=7"}, registry());
+  EXPECT_NE(sc.resolved_yaml.find("mass: 7"), std::string::npos);
+  EXPECT_EQ(error_of(kGood, {"blocks.body.mass=-1"}),
+            "--set blocks.body.mass=-1: blocks[0].mass: expected a positive number, got -1");
+  EXPECT_EQ(error_of(kGood, {"blocks.hull.mass=1"}),
+            "--set blocks.hull.mass=1: blocks has no entry named 'hull'");
+  // A block without `name:` is named after its type.
+  std::string unnamed = kGood;
+  unnamed.replace(unnamed.find("    name: body\n"), 15, "");
+  const core::Scenario su =
+      core::load_scenario_text(unnamed, "test.yaml", {"blocks.rigid_body.mass=4"}, registry());
+  EXPECT_NE(su.resolved_yaml.find("mass: 4"), std::string::npos);
+}
+
 TEST(Scenario, OutputIntervalMustBeAMultipleOfTheFixedStep) {
   std::string text = kGood;
   text.replace(text.find("output_interval: 0.1"), 20, "output_interval: 0.015");
