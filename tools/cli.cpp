@@ -27,6 +27,9 @@ const std::map<std::string, Command>& commands() {
        {command_hydro,
         "hydrodynamic databases: hydro fit (radiation models), hydro strip (strip theory)"}},
       {"ice-field", {command_ice_field, "generate a broken-ice floe field (CSV or HDF5)"}},
+      {"stats",
+       {command_stats, "ice-load statistics of a results file (significant force, peaks)"}},
+      {"sweep", {command_sweep, "run a parameter sweep (local processes, MPI or Slurm)"}},
       {"waves", {command_waves, "synthesise a JONSWAP/PM wave elevation series (HDF5 or CSV)"}},
   };
   return c;
@@ -51,12 +54,19 @@ void print_help() {
       "  icesim hydro fit (--wamit ROOT | --database FILE) [--out FILE] [--max-order N]\n"
       "  icesim hydro strip --sections FILE --condition FILE [--speed U] [--headings DEG,...]\n"
       "               [--frequencies W0:W1:N] [--wamit ROOT] [--mesh FILE] --out FILE\n"
+      "  icesim stats RESULTS.h5 [--top-fraction F] [--json] [--force DATASET]\n"
+      "               [--cut-region NAME] [--peak-method events|upcrossing] [--threshold N]\n"
+      "  icesim sweep FILE --list\n"
+      "  icesim sweep FILE [--out DIR] [--jobs N] [--resume] [--only ID,...] [--set k=v]...\n"
+      "  mpirun -n K icesim sweep FILE --mpi [--out DIR] [--resume]\n"
+      "  icesim sweep FILE --emit-slurm [--out DIR] | --case-index I [--out DIR] | --summarize\n"
       "  icesim bench cable --nodes N [--seconds S]\n"
       "  icesim bench contact --floes N --concentration C [--steps S] [--threads T]\n\n"
       "options:\n"
       "  --help     this text        --version  the version and git revision\n\n"
       "Exit status: 0 success, 2 invalid input, 1 a run that failed.\n"
-      "Scenario keys: docs/scenario.md. Results layout: docs/results.md.\n");
+      "Scenario keys: docs/scenario.md. Results layout: docs/results.md.\n"
+      "Statistics: docs/statistics.md. Sweeps: docs/sweep.md.\n");
 }
 
 }  // namespace

@@ -17,6 +17,8 @@ int command_waves(const std::vector<std::string>& args);
 int command_ice_field(const std::vector<std::string>& args);
 int command_bench(const std::vector<std::string>& args);
 int command_hydro(const std::vector<std::string>& args);
+int command_stats(const std::vector<std::string>& args);
+int command_sweep(const std::vector<std::string>& args);
 
 // The registry of every block type of every module.
 const core::BlockRegistry& block_catalog();

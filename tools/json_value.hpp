@@ -1,0 +1,39 @@
+#pragma once
+// A small JSON value (objects, strings, numbers, booleans, null; no arrays) with a writer and a
+// strict parser: enough for the stats.json files the sweep writes and reads back on --resume.
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace icesim::tools {
+
+struct JsonValue {
+  enum class Kind { kNull, kBool, kNumber, kString, kObject };
+  Kind kind = Kind::kNull;
+  bool boolean = false;
+  double number = 0.0;
+  std::string text;
+  std::vector<std::pair<std::string, JsonValue>> members;  // in insertion order
+
+  static JsonValue null() { return {}; }
+  // Non-finite numbers become null: JSON has no NaN.
+  static JsonValue of(double v);
+  static JsonValue of(const std::string& s);
+  static JsonValue of_bool(bool b);
+  static JsonValue object() {
+    JsonValue v;
+    v.kind = Kind::kObject;
+    return v;
+  }
+
+  JsonValue& set(const std::string& key, JsonValue value);  // appends or replaces
+  const JsonValue* find(const std::string& key) const;      // nullptr when absent
+  bool is_null() const { return kind == Kind::kNull; }
+};
+
+// Compact one-line text (numbers with 17 significant digits, so they read back exactly).
+std::string to_json(const JsonValue& v);
+// Throws std::runtime_error with the offset on malformed text or trailing characters.
+JsonValue parse_json(const std::string& text);
+
+}  // namespace icesim::tools
