@@ -14,7 +14,10 @@ endif()
 option(ICESIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ICESIM_BUILD_TESTS "Build the test suite" ON)
 option(ICESIM_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
-option(ICESIM_WITH_MPI "Build the MPI sweep scheduler (OpenMPI)" OFF)
+# The MPI sweep scheduler (icesim sweep --mpi): AUTO builds it when OpenMPI is found, so the default
+# build (and CI) tests it; ICESIM_WITH_MPI=ON (preset mpi) requires it.
+set(ICESIM_MPI AUTO CACHE STRING "Build the MPI sweep scheduler: AUTO (when OpenMPI is found), ON, OFF")
+option(ICESIM_WITH_MPI "Require the MPI sweep scheduler (same as ICESIM_MPI=ON)" OFF)
 
 # Every dependency comes from Debian 12 packages; nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -26,9 +29,22 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
 find_package(Threads REQUIRED)
-if(ICESIM_WITH_MPI)
+set(ICESIM_MPI_ENABLED OFF)
+if(ICESIM_WITH_MPI OR ICESIM_MPI STREQUAL "ON")
   find_package(MPI REQUIRED COMPONENTS CXX)
+  set(ICESIM_MPI_ENABLED ON)
+elseif(ICESIM_MPI STREQUAL "AUTO")
+  find_package(MPI QUIET COMPONENTS CXX)
+  # Only OpenMPI: the tests drive it with OpenMPI's mpirun flags (--oversubscribe).
+  if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+    execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE mpiexec_version
+                    ERROR_QUIET RESULT_VARIABLE mpiexec_status)
+    if(mpiexec_status EQUAL 0 AND mpiexec_version MATCHES "Open MPI|OpenRTE")
+      set(ICESIM_MPI_ENABLED ON)
+    endif()
+  endif()
 endif()
+message(STATUS "icesim: MPI sweep scheduler ${ICESIM_MPI_ENABLED}")
 
 include(cmake/IcesimWarnings.cmake)
 

@@ -11,7 +11,7 @@ target_include_directories(icesim_all PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(icesim_all PUBLIC icesim_core icesim_hydro icesim_ice icesim_vessel icesim_gear)
 target_compile_definitions(icesim_all PRIVATE
   ICESIM_VERSION="${PROJECT_VERSION}" ICESIM_GIT_HASH="${ICESIM_GIT_HASH}")
-if(ICESIM_WITH_MPI)
+if(ICESIM_MPI_ENABLED)
   target_link_libraries(icesim_all PUBLIC MPI::MPI_CXX)
   target_compile_definitions(icesim_all PUBLIC ICESIM_WITH_MPI=1)
 endif()

@@ -83,9 +83,13 @@ std::string sanitise(const std::string& s) {
   return out;
 }
 
+// A value as --set takes it: scalars as written, lists and mappings as flow YAML ([1, 0, 0]).
 std::string value_text(const Reader& r, const YAML::Node& v, const std::string& key) {
-  if (!v.IsDefined() || !v.IsScalar()) r.fail(v, key, "a scalar value");
-  return v.Scalar();
+  if (!v.IsDefined() || v.IsNull()) r.fail(v, key, "a value");
+  if (v.IsScalar()) return v.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << v;
+  return e.c_str();
 }
 
 Axis read_axis(const Reader& r, const YAML::Node& a, const std::string& path) {
