@@ -73,9 +73,10 @@ def force_vs_speed(columns, out):
     ok = np.isfinite(columns["significant_force"])
     if not ok.any():
         return "skipped significant_force_vs_speed.png (no finished case)"
-    panels = [(s, c) for s in groups(columns, "floe_size", ok) for c in groups(columns, "concentration", ok)]
-    fig, axes = plt.subplots(1, len(panels), figsize=(4.5 * len(panels), 3.8), squeeze=False)
-    for ax, (size, conc) in zip(axes[0], panels):
+    sizes, concs = groups(columns, "floe_size", ok), groups(columns, "concentration", ok)
+    # One row of panels per floe size, one column per concentration.
+    fig, axes = plt.subplots(len(sizes), len(concs), figsize=(4.5 * len(concs), 3.8 * len(sizes)), squeeze=False)
+    for ax, (size, conc) in zip(axes.flat, [(s, c) for s in sizes for c in concs]):
         m = select(columns, select(columns, ok, "floe_size", size), "concentration", conc)
         for hs in groups(columns, "hs", m):
             mm = select(columns, m, "hs", hs)

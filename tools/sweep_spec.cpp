@@ -36,7 +36,7 @@ class Reader {
     std::string got = "nothing";
     if (n.IsDefined() && n.IsScalar()) got = n.Scalar();
     if (n.IsMap()) got = "a mapping";
-    if (n.IsSequence()) got = "a list";
+    if (n.IsSequence()) got = n.size() == 0 ? "an empty list" : "a list";
     throw core::InputError(where + ": " + key + ": expected " + expected + ", got " + got);
   }
 

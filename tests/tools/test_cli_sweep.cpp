@@ -191,7 +191,7 @@ TEST(CliSweep, KilledWithSigkillThenResumedCompletesWithoutRedoingFinishedCases)
   const auto dir = scratch_dir("sweep-kill");
   const fs::path out = dir / "out";
   // A smaller step makes each case last long enough to be caught running (about 0.3-1 s).
-  const std::string sweep = make_sweep(dir, "[1, 2]", "0.00002").string();
+  const std::string sweep = make_sweep(dir, "[1, 2]", "0.00005").string();
   const std::string bin = ICESIM_BINARY;
   const pid_t pid = ::fork();
   if (pid == 0) {
