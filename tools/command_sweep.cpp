@@ -38,7 +38,8 @@ std::string shell_quote(const std::string& s) {
   return q + "'";
 }
 
-std::string emit_slurm(const SweepSpec& spec, const std::string& file, const std::string& out) {
+std::string emit_slurm(const SweepSpec& spec, const std::string& file, const std::string& out,
+                       const std::vector<std::string>& cli_sets) {
   const std::string exe = self_executable();
   const std::string abs_file = fs::absolute(file).lexically_normal().string();
   const std::string abs_out = fs::absolute(out).lexically_normal().string();
@@ -56,7 +57,8 @@ std::string emit_slurm(const SweepSpec& spec, const std::string& file, const std
   s += "set -euo pipefail\n";
   s += "exec " + shell_quote(exe) + " sweep " + shell_quote(abs_file) +
        " --case-index \"$SLURM_ARRAY_TASK_ID\" --out " + shell_quote(abs_out);
-  for (const std::string& o : spec.set) (void)o;  // the file's set: is read again by each task
+  // The command line's --set overrides go to every task (the file's set: is read by each).
+  for (const std::string& o : cli_sets) s += " --set " + shell_quote(o);
   s += "\n";
   return s;
 }
@@ -159,7 +161,7 @@ int command_sweep(const std::vector<std::string>& args) {
     fs::create_directories(out, ec);
     if (ec) throw core::RunError("cannot create " + out + ": " + ec.message());
     const std::string path = (fs::path(out) / "sweep.slurm").string();
-    write_file_atomic(path, emit_slurm(spec, file, out));
+    write_file_atomic(path, emit_slurm(spec, file, out, opt.values("--set")));
     fs::permissions(path, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add, ec);
     std::printf("wrote %s (%zu array tasks); submit it with sbatch\n", path.c_str(),
                 spec.cases.size());

@@ -239,13 +239,14 @@ TEST(CliSweep, SlurmScriptRunsOneCasePerArrayTask) {
   const auto dir = scratch_dir("sweep-slurm");
   const fs::path out = dir / "out";
   const std::string sweep = make_sweep(dir).string();
-  auto r = run_icesim("sweep " + sweep + " --emit-slurm --out " + out.string(), dir);
+  auto r = run_icesim(
+      "sweep " + sweep + " --emit-slurm --out " + out.string() + " --set simulation.seed=3", dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string script = read_file((out / "sweep.slurm").string());
   EXPECT_EQ(script.rfind("#!/bin/bash\n", 0), 0u);
   EXPECT_NE(script.find("#SBATCH --array=0-3\n"), std::string::npos) << script;
   EXPECT_NE(script.find(" sweep '" + sweep + "' --case-index \"$SLURM_ARRAY_TASK_ID\" --out '" +
-                        out.string() + "'"),
+                        out.string() + "' --set 'simulation.seed=3'"),
             std::string::npos)
       << script;
   // Task 2 is the third case in --list order: speed 1.0, hs 1.
