@@ -270,8 +270,9 @@ TEST(CliSweep, MpiRunMatchesTheLocalSummary) {
 #else
   const auto dir = scratch_dir("sweep-mpi");
   const std::string sweep = make_sweep(dir).string();
-  // CI runs as root; OpenMPI refuses that unless told. Its own allocations are not ours to fix:
-  // LeakSanitizer is off for the MPI ranks (docs/sweep.md).
+  // CI runs as root; OpenMPI refuses that unless told. Under ASan, OpenMPI's own allocations at
+  // MPI_Finalize (about 120 kB per rank, none from icesim, partly in unloaded MCA modules that a
+  // suppression file cannot name) are reported as leaks: LeakSanitizer is off for the ranks only.
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
   const std::string cmd = std::string("ASAN_OPTIONS=detect_leaks=0 ") + ICESIM_MPIEXEC +
