@@ -32,6 +32,8 @@ const std::map<std::string, Command>& commands() {
       {"stats",
        {command_stats, "ice-load statistics of a results file (significant force, peaks)"}},
       {"sweep", {command_sweep, "run a parameter sweep (local processes, MPI or Slurm)"}},
+      {"water-entry",
+       {command_water_entry, "the gear's water-entry distribution and its critical rectangle"}},
       {"waves", {command_waves, "synthesise a JONSWAP/PM wave elevation series (HDF5 or CSV)"}},
   };
   return c;
@@ -62,6 +64,8 @@ void print_help() {
       "  icesim sweep FILE [--out DIR] [--jobs N] [--resume] [--only ID,...] [--set k=v]...\n"
       "  mpirun -n K icesim sweep FILE --mpi [--out DIR] [--resume]\n"
       "  icesim sweep FILE --emit-slurm [--out DIR] | --case-index I [--out DIR] | --summarize\n"
+      "  icesim water-entry RESULTS.h5 [--cable NAME] [--after T] [--fraction F] [--bins N]\n"
+      "               [--json]\n"
       "  icesim bench cable --nodes N [--seconds S] [--method M] [--step DT]\n"
       "  icesim bench contact --floes N --concentration C [--steps S] [--threads T]\n\n"
       "options:\n"

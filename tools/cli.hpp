@@ -17,6 +17,7 @@ int command_waves(const std::vector<std::string>& args);
 int command_ice_field(const std::vector<std::string>& args);
 int command_bench(const std::vector<std::string>& args);
 int command_hydro(const std::vector<std::string>& args);
+int command_water_entry(const std::vector<std::string>& args);
 int command_stats(const std::vector<std::string>& args);
 int command_sweep(const std::vector<std::string>& args);
 

@@ -1,78 +1,34 @@
 #include "tools/ice_load_series.hpp"
 
-#include <hdf5.h>
-
 #include <cmath>
 #include <filesystem>
 #include <vector>
 
 #include "core/errors.hpp"
+#include "tools/results_file.hpp"
 
 namespace icesim::tools {
 
 namespace {
 
-// Closes an HDF5 handle on scope exit.
-struct Handle {
-  hid_t id;
-  herr_t (*close)(hid_t);
-  ~Handle() {
-    if (id >= 0) close(id);
-  }
-};
-
 const std::string kForceSuffix = "hull_wrench_force";
 const std::string kFloesPrefix = "floes_in_";
-
-herr_t collect_dataset(hid_t group, const char* name, const H5L_info_t*, void* data) {
-  const hid_t obj = H5Oopen(group, name, H5P_DEFAULT);
-  if (obj < 0) return 0;
-  if (H5Iget_type(obj) == H5I_DATASET)
-    static_cast<std::vector<std::string>*>(data)->push_back(std::string("/") + name);
-  H5Oclose(obj);
-  return 0;
-}
 
 bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-// Reads a [n] or [n, w] double dataset; returns n and w (w = 1 for [n]).
-std::vector<double> read_dataset(hid_t file, const std::string& file_name, const std::string& name,
-                                 std::size_t* rows, std::size_t* width) {
-  const Handle ds{H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose};
-  if (ds.id < 0) throw core::InputError(file_name + ": no dataset " + name);
-  const Handle space{H5Dget_space(ds.id), H5Sclose};
-  const int rank = H5Sget_simple_extent_ndims(space.id);
-  hsize_t dims[2] = {0, 1};
-  if (rank < 1 || rank > 2 || H5Sget_simple_extent_dims(space.id, dims, nullptr) < 0)
-    throw core::InputError(file_name + ": " + name + ": expected a [n] or [n, w] dataset");
-  *rows = static_cast<std::size_t>(dims[0]);
-  *width = rank == 2 ? static_cast<std::size_t>(dims[1]) : 1;
-  std::vector<double> v(*rows * *width);
-  if (!v.empty() && H5Dread(ds.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
-    throw core::InputError(file_name + ": " + name + ": cannot be read as numbers");
-  return v;
-}
-
 }  // namespace
 
 IceLoadSeries read_ice_load_series(const std::string& path, const std::string& force_dataset) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // our messages replace HDF5's error stack
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw core::InputError(path + ": no such results file");
-  if (H5Fis_hdf5(path.c_str()) <= 0) throw core::InputError(path + ": not an HDF5 results file");
-  const Handle file{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
-  if (file.id < 0) throw core::InputError(path + ": cannot open the results file");
-
-  std::vector<std::string> names;
-  H5Lvisit(file.id, H5_INDEX_NAME, H5_ITER_INC, collect_dataset, &names);
+  const ResultsFile file(path);
+  const std::vector<std::string>& names = file.datasets();
 
   IceLoadSeries s;
-  std::size_t n = 0, w = 0;
-  s.time_s = read_dataset(file.id, path, "/time", &n, &w);
-  if (w != 1) throw core::InputError(path + ": /time: expected a [n] dataset");
+  const Dataset time = file.read("/time");
+  if (time.width != 1) throw core::InputError(path + ": /time: expected a [n] dataset");
+  const std::size_t n = time.rows;
+  s.time_s = time.values;
 
   std::string force = force_dataset;
   if (!force.empty() && force.front() != '/') force = "/" + force;
@@ -91,8 +47,9 @@ IceLoadSeries read_ice_load_series(const std::string& path, const std::string& f
     }
     force = found.front();
   }
-  std::size_t fn = 0, fw = 0;
-  const std::vector<double> f = read_dataset(file.id, path, force, &fn, &fw);
+  const Dataset fd = file.read(force);
+  const std::size_t fn = fd.rows, fw = fd.width;
+  const std::vector<double>& f = fd.values;
   if (fn != n)
     throw core::InputError(path + ": " + force + ": expected " + std::to_string(n) +
                            " rows like /time, got " + std::to_string(fn));
@@ -114,12 +71,11 @@ IceLoadSeries read_ice_load_series(const std::string& path, const std::string& f
     if (leaf.rfind(kFloesPrefix, 0) != 0 || leaf.size() == kFloesPrefix.size()) continue;
     const std::string region = leaf.substr(kFloesPrefix.size());
     if (s.floes_in.count(region)) continue;  // the first block's, in name order
-    std::size_t cn = 0, cw = 0;
-    std::vector<double> c = read_dataset(file.id, path, d, &cn, &cw);
-    if (cw != 1 || cn != n)
+    Dataset c = file.read(d);
+    if (c.width != 1 || c.rows != n)
       throw core::InputError(path + ": " + d + ": expected a [" + std::to_string(n) +
                              "] floe-count series");
-    s.floes_in[region] = std::move(c);
+    s.floes_in[region] = std::move(c.values);
   }
   return s;
 }
