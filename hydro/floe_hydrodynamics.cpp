@@ -79,8 +79,17 @@ std::size_t FloeHydrodynamics::add_floe(const FloeHydroGeometry& g) {
   outline_begin_.push_back(ox_.size());
   if (!panel) {
     for (auto* w : {&px_, &py_, &pz_, &peta_, &pex_, &pey_, &pu_, &pv_, &pw_, &pax_, &pay_, &paz_,
-                    &pjx_, &pjy_})
+                    &pfx_, &pfy_, &pfz_, &pjx_, &pjy_})
       w->resize(mass_.size());
+    if (sea_ && p_.waterplane_average) {
+      // Equivalent-disc averages per component (see the header): 2 J1(u)/u and 8 J2(u)/u^2.
+      for (const double k : sea_->components().k_rad_m) {
+        const double u = k * radius_.back();
+        const bool small = u < 1e-4;  // series: 1 - u^2/8 and 1 - u^2/12
+        area_w_.push_back(small ? 1.0 - u * u / 8.0 : 2.0 * std::cyl_bessel_j(1.0, u) / u);
+        slope_w_.push_back(small ? 1.0 - u * u / 12.0 : 8.0 * std::cyl_bessel_j(2.0, u) / (u * u));
+      }
+    }
     clip_x_.resize(2 * (max_outline_ + 2));
     clip_y_.resize(2 * (max_outline_ + 2));
     vertex_begin_.push_back(0);
@@ -251,9 +260,10 @@ void FloeHydrodynamics::patch_kinematics(double t) const {
   const std::size_t n = size();
   const auto sp = [n](std::vector<double>& v) { return std::span<double>(v.data(), n); };
   if (sea_) {
-    sea_->surface_patch(t, sp(px_), sp(py_), sp(pz_),
-                        {sp(peta_), sp(pex_), sp(pey_), sp(pu_), sp(pv_), sp(pw_), sp(pax_),
-                         sp(pay_), sp(paz_), sp(pjx_), sp(pjy_)});
+    sea_->surface_patch(
+        t, sp(px_), sp(py_), sp(pz_),
+        {sp(peta_), sp(pex_), sp(pey_), sp(pu_), sp(pv_), sp(pw_), sp(pax_), sp(pay_), sp(paz_),
+         sp(pfx_), sp(pfy_), sp(pfz_), sp(pjx_), sp(pjy_), area_w_, slope_w_});
     return;
   }
   // Any other water: point queries, slopes and the a_z gradient by central differences over
@@ -276,6 +286,9 @@ void FloeHydrodynamics::patch_kinematics(double t) const {
     pax_[f] = ax[0];
     pay_[f] = ay[0];
     paz_[f] = az[0];
+    pfx_[f] = ax[0];
+    pfy_[f] = ay[0];
+    pfz_[f] = az[0];
     pjx_[f] = (az[1] - az[2]) / (2.0 * h);
     pjy_[f] = (az[3] - az[4]) / (2.0 * h);
   }
@@ -315,7 +328,7 @@ void FloeHydrodynamics::compute_local_plane(double t, std::span<const double> po
                                                   half_t_[f], s0, g, clip_x_, clip_y_);
     // 3. Froude-Krylov of a small body in the linear pressure field grad p = -rho (a + g e_z):
     // F = rho V (a + g e_z) (DNV-RP-C205 sec. 6.2.2; Newman 1977 sec. 4.16), acting at r_B.
-    const core::Vec3 a = waves ? core::Vec3(pax_[f], pay_[f], paz_[f]) : core::Vec3::Zero();
+    const core::Vec3 a = waves ? core::Vec3(pfx_[f], pfy_[f], pfz_[f]) : core::Vec3::Zero();
     const core::Vec3 force = rho_ * wet.volume_m3 * (a + core::Vec3(0.0, 0.0, g_));
     core::Vec3 fb = rt * force;
     core::Vec3 mb = wet.centroid_m.cross(fb);

@@ -26,13 +26,18 @@
 //     buoyancy B (SeaState::surface_patch): elevation eta_c and slope s of the surface above it,
 //     the water acceleration a and the gradient J of a_z. The prism is clipped by the tangent plane
 //     z = eta_c + s . (x - x_c) (exact volume V and centroid r_B, hydro/prism_below_plane.hpp) and
-//       F = rho V (a + g e_z),   M = r_B x F + rho V (<y dJ>, -<x dJ>, 0),
+//       F = rho V (a + g e_z),   M = r_B x F + rho V (<y J.r>, -<x J.r>, 0),
 //     the Froude-Krylov force of a small body in the linear pressure field grad p = -rho (a + g
-//     e_z) (Morison inertia, DNV-RP-C205 sec. 6.2.2 eq. 6.3; Newman 1977 sec. 4.16), the last term
-//     the moment of the variation a_z + J . r over the waterplane (second moments of the outline).
+//     e_z) (Morison inertia; DNV-RP-C205 sec. 6.2, Newman 1977 ch. 4), the last term the moment of
+//     the variation a_z + J . r over the waterplane (second moments of the outline).
+//     waterplane_average (default) weights each wave component by the average over the floe's
+//     equivalent disc (radius R, u = k R): eta_c and a by 2 J1(u)/u (the disc average of
+//     e^{i k.x}), s and J by 8 J2(u)/u^2 (its first moment, d/du (J1(u)/u) = -J2(u)/u;
+//     Abramowitz & Stegun 1964, 9.1.27), both 1 - O(u^2): components shorter than the floe no
+//     longer tilt and heave it as if it were a point, as the pressure integral would not.
 //     Against the pressure integral the errors are O((kL)^2) from the curvature of the surface
-//     over the floe (sinc(kL/2) = 1 - (kL)^2/24) and O((kd)^2) from the depth decay over the
-//     draught; in calm water it is exact.
+//     over the floe (square: sinc(kL/2) = 1 - (kL)^2/24; the disc filter cancels most of it) and
+//     O((kd)^2) from the depth decay over the draught; in calm water it is exact.
 // The diffraction and drag terms are the same in both models (local_plane takes the water
 // velocity and acceleration at B instead of the centre of mass).
 //
@@ -64,6 +69,7 @@ struct FloeHydroParams {
   double panel_size_m = 2.0;  // panel_size: longest panel edge after refinement (0: mesh as is)
   bool froude_krylov = true;  // wave_pressure: dynamic pressure p_dyn (false: hydrostatics only)
   bool diffraction = true;    // diffraction: the sum_j A_ij a_j term
+  bool waterplane_average = true;  // waterplane_average: local_plane's equivalent-disc filter
   FloeAddedMassParams added_mass;
 
   void validate() const;  // throws core::InputError naming the key
@@ -146,7 +152,9 @@ class FloeHydrodynamics {
   std::vector<double> half_t_, cob_z_, rxx_, rxy_, ryy_;
   std::size_t max_outline_ = 0;
   mutable std::vector<double> px_, py_, pz_, peta_, pex_, pey_, pu_, pv_, pw_, pax_, pay_, paz_,
-      pjx_, pjy_;
+      pfx_, pfy_, pfz_, pjx_, pjy_;
+  // Equivalent-disc waterplane averages per floe and wave component (floe-major).
+  std::vector<double> area_w_, slope_w_;
   mutable std::vector<double> clip_x_, clip_y_;
 };
 

@@ -210,12 +210,17 @@ namespace icesim::hydro {
 void SeaState::surface_patch(double t, std::span<const double> x, std::span<const double> y,
                              std::span<const double> z, const PatchKinematics& out) const {
   const std::size_t m = x.size();
-  for (const std::span<double>* s : {&out.eta, &out.eta_x, &out.eta_y, &out.u, &out.v, &out.w,
-                                     &out.ax, &out.ay, &out.az, &out.daz_dx, &out.daz_dy})
+  for (const std::span<double>* s :
+       {&out.eta, &out.eta_x, &out.eta_y, &out.u, &out.v, &out.w, &out.ax, &out.ay, &out.az,
+        &out.fax, &out.fay, &out.faz, &out.daz_dx, &out.daz_dy})
     if (s->size() != m)
       throw core::RunError("SeaState::surface_patch: point and output spans differ in length");
   if (y.size() != m || z.size() != m)
     throw core::RunError("SeaState::surface_patch: point and output spans differ in length");
+  const std::size_t nw = m * a_.size();
+  if ((!out.area_weight.empty() && out.area_weight.size() != nw) ||
+      (!out.slope_weight.empty() && out.slope_weight.size() != nw))
+    throw core::RunError("SeaState::surface_patch: weights are not points x components");
   if (std::isinf(env_.depth_m))
     surface_patch_chunks<true>(t, x, y, z, out);
   else
@@ -240,7 +245,11 @@ void SeaState::surface_patch_chunks(double t, std::span<const double> x, std::sp
   double* cc = cache.data();
   double* cs = cache.data() + n * chunk_points;
   std::array<double, chunk_points> eta{}, ex{}, ey{}, ze{}, su{}, sv{}, sw{}, sax{}, say{}, saz{},
-      sdx{}, sdy{};
+      sdx{}, sdy{}, fax{}, fay{}, faz{};
+  const bool weighted = !out.area_weight.empty() || !out.slope_weight.empty();
+  const auto weight = [n](std::span<const double> w, std::size_t p, std::size_t i) {
+    return w.empty() ? 1.0 : w[p * n + i];
+  };
 
   for (std::size_t p0 = 0; p0 < m; p0 += chunk_points) {
     const std::size_t q = std::min(chunk_points, m - p0);
@@ -256,9 +265,11 @@ void SeaState::surface_patch_chunks(double t, std::span<const double> x, std::sp
         const double c = std::cos(psi), sn = std::sin(psi);
         ci[j] = c;
         si[j] = sn;
-        eta[j] += a * c;  // Airy eta
-        ex[j] -= a * kx * sn;
-        ey[j] -= a * ky * sn;
+        const double wa = weighted ? weight(out.area_weight, p0 + j, i) : 1.0;
+        const double ws = weighted ? weight(out.slope_weight, p0 + j, i) : 1.0;
+        eta[j] += wa * a * c;  // Airy eta
+        ex[j] -= ws * a * kx * sn;
+        ey[j] -= ws * a * ky * sn;
       }
     }
     for (std::size_t j = 0; j < q; ++j) {
@@ -269,6 +280,7 @@ void SeaState::surface_patch_chunks(double t, std::span<const double> x, std::sp
       else
         ze[j] = zp;
       su[j] = sv[j] = sw[j] = sax[j] = say[j] = saz[j] = sdx[j] = sdy[j] = 0.0;
+      fax[j] = fay[j] = faz[j] = 0.0;
     }
     for (std::size_t i = 0; i < n; ++i) {
       const double kx = kx_[i], ky = ky_[i], k = k_[i];
@@ -285,14 +297,19 @@ void SeaState::surface_patch_chunks(double t, std::span<const double> x, std::sp
         const double uh = aw * ch * c;
         const double ah = aw2 * ch * sn;
         const double vs = aw2 * sh * sn;
+        const double wa = weighted ? weight(out.area_weight, p0 + j, i) : 1.0;
+        const double ws = weighted ? weight(out.slope_weight, p0 + j, i) : 1.0;
         su[j] += uh * cd;
         sv[j] += uh * sd;
         sw[j] += aw * sh * sn;
         sax[j] += ah * cd;
         say[j] += ah * sd;
         saz[j] -= aw2 * sh * c;
-        sdx[j] += vs * kx;
-        sdy[j] += vs * ky;
+        fax[j] += wa * ah * cd;
+        fay[j] += wa * ah * sd;
+        faz[j] -= wa * aw2 * sh * c;
+        sdx[j] += ws * vs * kx;
+        sdy[j] += ws * vs * ky;
       }
     }
     for (std::size_t j = 0; j < q; ++j) {
@@ -305,6 +322,9 @@ void SeaState::surface_patch_chunks(double t, std::span<const double> x, std::sp
       out.ax[p0 + j] = sax[j];
       out.ay[p0 + j] = say[j];
       out.az[p0 + j] = saz[j];
+      out.fax[p0 + j] = fax[j];
+      out.fay[p0 + j] = fay[j];
+      out.faz[p0 + j] = faz[j];
       out.daz_dx[p0 + j] = sdx[j];
       out.daz_dy[p0 + j] = sdy[j];
     }

@@ -45,10 +45,15 @@ struct SeaEnvironment {
 };
 
 // Outputs of SeaState::surface_patch, one entry per point.
+// With the optional per-point, per-component weights (index point * components + component;
+// empty = 1) the elevation and the averaged acceleration fax.. take area_weight, the slope and the
+// a_z gradient slope_weight (the floe's waterplane averages; hydro/floe_hydrodynamics).
 struct PatchKinematics {
-  std::span<double> eta, eta_x, eta_y;    // elevation and its gradient at (x, y)
-  std::span<double> u, v, w, ax, ay, az;  // at (x, y, z), stretched as kinematics()
-  std::span<double> daz_dx, daz_dy;       // horizontal gradient of az at the same point
+  std::span<double> eta, eta_x, eta_y;    // elevation and its gradient at (x, y), weighted
+  std::span<double> u, v, w, ax, ay, az;  // at (x, y, z), stretched as kinematics(), unweighted
+  std::span<double> fax, fay, faz;        // the acceleration again, weighted by area_weight
+  std::span<double> daz_dx, daz_dy;       // horizontal gradient of az, weighted by slope_weight
+  std::span<const double> area_weight, slope_weight;
 };
 
 // Water kinematics at one point (the single-point form of SeaState::kinematics).

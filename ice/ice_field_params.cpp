@@ -79,6 +79,7 @@ IceFieldParams IceFieldParams::read(const core::ParamReader& r, const core::Buil
   h.model = r.choice("hydro_model", {"panel", "local_plane"}, "panel") == "local_plane"
                 ? hydro::FloeHydroModel::local_plane
                 : hydro::FloeHydroModel::panel;
+  h.waterplane_average = r.boolean("waterplane_average", h.waterplane_average);
   h.froude_krylov = r.boolean("wave_pressure", h.froude_krylov);
   h.diffraction = r.boolean("diffraction", h.diffraction);
   if (const auto am = r.optional_child("added_mass")) {

@@ -158,9 +158,24 @@ TEST(FloeLocalPlane, SurfacePatchMatchesPointKinematics) {
       y[i] = -7.0 * i;
       z[i] = -0.3 - 0.01 * i;
     }
-    std::vector<std::vector<double>> o(11, std::vector<double>(n));
+    std::vector<std::vector<double>> o(14, std::vector<double>(n));
     sea.surface_patch(12.3, x, y, z,
-                      {o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7], o[8], o[9], o[10]});
+                      {o[0],
+                       o[1],
+                       o[2],
+                       o[3],
+                       o[4],
+                       o[5],
+                       o[6],
+                       o[7],
+                       o[8],
+                       o[9],
+                       o[10],
+                       o[11],
+                       o[12],
+                       o[13],
+                       {},
+                       {}});
     const double h = 1e-4;
     for (std::size_t i = 0; i < n; ++i) {
       const hydro::PointKinematics k = sea.kinematics_at(12.3, Vec3(x[i], y[i], z[i]));
@@ -180,6 +195,7 @@ TEST(FloeLocalPlane, SurfacePatchMatchesPointKinematics) {
       EXPECT_NEAR(o[6][i], k.acceleration_m_s2.x(), 1e-12);
       EXPECT_NEAR(o[7][i], k.acceleration_m_s2.y(), 1e-12);
       EXPECT_NEAR(o[8][i], k.acceleration_m_s2.z(), 1e-12);
+      for (int d = 0; d < 3; ++d) EXPECT_EQ(o[9 + d][i], o[6 + d][i]);  // no weights: the same
     }
     // The a_z gradient against differences of point kinematics at a fixed stretched depth
     // (stretching none, below the troughs).
@@ -188,13 +204,28 @@ TEST(FloeLocalPlane, SurfacePatchMatchesPointKinematics) {
     const hydro::SeaState sl(sp, rp, lin);
     std::vector<double> zd(n, -8.0);
     sl.surface_patch(4.0, x, y, zd,
-                     {o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7], o[8], o[9], o[10]});
+                     {o[0],
+                      o[1],
+                      o[2],
+                      o[3],
+                      o[4],
+                      o[5],
+                      o[6],
+                      o[7],
+                      o[8],
+                      o[9],
+                      o[10],
+                      o[11],
+                      o[12],
+                      o[13],
+                      {},
+                      {}});
     for (std::size_t i = 0; i < n; i += 7) {
       const auto az = [&](double dx, double dy) {
         return sl.kinematics_at(4.0, Vec3(x[i] + dx, y[i] + dy, -8.0)).acceleration_m_s2.z();
       };
-      EXPECT_NEAR(o[9][i], (az(h, 0) - az(-h, 0)) / (2 * h), 1e-8);
-      EXPECT_NEAR(o[10][i], (az(0, h) - az(0, -h)) / (2 * h), 1e-8);
+      EXPECT_NEAR(o[12][i], (az(h, 0) - az(-h, 0)) / (2 * h), 1e-8);
+      EXPECT_NEAR(o[13][i], (az(0, h) - az(0, -h)) / (2 * h), 1e-8);
     }
   }
 }
@@ -242,16 +273,52 @@ TEST(FloeLocalPlane, LongWaveForcesAgreeWithThePanelModelToOrderKL2) {
     const double eh = al.heave / ap.heave - 1.0, ep = al.pitch / ap.pitch - 1.0;
     std::printf("kL = %.2f: heave %.6g vs panel %.6g (%+.2e), pitch %.6g vs %.6g (%+.2e)\n", kl,
                 al.heave, ap.heave, eh, al.pitch, ap.pitch, ep);
-    // Heave: the panel force is rho g a A e^{-kd} sinc(kL/2) (box_floe.hpp), the local plane's
-    // rho g a A (1 - kd e^{-kd/2}) = e^{-kd} + O((kd)^3): the difference is the curvature term
-    // (kL)^2/24 plus O((kd)^3) (d/L = 0.22). Pitch: the wedge moment's lever arm is exact to
-    // (kL)^2/40 (sin u = u - u^3/6 over the length), the depth decay of the bottom pressure to
-    // O((kd)^2) and the side pressure is O(kd) of the total. Tolerance (kL)^2/10 + 1e-3 (the
-    // 0.1 m panel rule ~ 1e-4) bounds both with a margin of ~2, and fails if either term were
-    // first order in kL.
+    // Heave: the panel force is rho g a A e^{-kd} sinc(kL/2) (box_floe.hpp); the local plane
+    // with the equivalent-disc average gives rho g a A (2 J1(u)/u) (1 - kd e^{-kd/2}), u = kR:
+    // the square's curvature term (kL)^2/24 against the disc's (kL)^2/(8 pi) leaves 0.002 (kL)^2,
+    // plus O((kd)^3) (d/L = 0.22). Pitch: the wedge lever arm is exact to O((kL)^2) ((kL)^2/40 for
+    // the square against (kL)^2/(12 pi) for the disc filter), the depth decay of the bottom
+    // pressure to O((kd)^2), and the side pressure is O(kd) of the total. Tolerance
+    // (kL)^2/10 + 1e-3 (the 0.1 m panel rule ~ 1e-4) bounds both with a margin and fails if either
+    // error were first order in kL.
     const double tol = kl * kl / 10.0 + 1e-3;
     EXPECT_LT(std::abs(eh), tol) << "kL = " << kl;
     EXPECT_LT(std::abs(ep), tol) << "kL = " << kl;
+  }
+}
+
+// A near-circular floe (24-gon, 10 m across) in shorter waves: with the equivalent-disc average
+// the local plane's heave force and pitch moment follow the pressure integral beyond kL ~ 1,
+// where the point values at the centre (no average) overshoot by the factor 1 / (2 J1(u)/u).
+TEST(FloeLocalPlane, WaterplaneAverageFollowsThePanelModelInShorterWaves) {
+  const verification::BoxFloe b;
+  std::vector<Vec2> o;
+  for (int i = 0; i < 24; ++i)
+    o.emplace_back(5.0 * std::cos(i * M_PI / 12), 5.0 * std::sin(i * M_PI / 12));
+  const ice::FloeShape s(o, 0.5, 900.0);
+  const hydro::FloeHydroGeometry g{s.mesh(), s.outline_m(), s.thickness_m(), s.mass_kg()};
+  const Vec3 pos(0, 0, s.free_floating_centre_height_m(b.water_density_kg_m3));
+  const double l = s.equivalent_diameter_m();
+  for (const double kl : {0.5, 1.0, 2.0}) {
+    const double k = kl / l;
+    const hydro::SeaState sea = regular_wave(b, 0.01, 2.0 * M_PI / k);
+    hydro::FloeHydrodynamics panel(sea, params(hydro::FloeHydroModel::panel, 0.5));
+    hydro::FloeHydroParams pa = params(hydro::FloeHydroModel::local_plane, 0.0), pn = pa;
+    pn.waterplane_average = false;
+    hydro::FloeHydrodynamics avg(sea, pa), point(sea, pn);
+    panel.add_floe(g);
+    avg.add_floe(g);
+    point.add_floe(g);
+    const double omega = std::sqrt(b.gravity_m_s2 * k);
+    const Amplitudes ap = wave_amplitudes(panel, pos, omega);
+    const Amplitudes aa = wave_amplitudes(avg, pos, omega);
+    const Amplitudes an = wave_amplitudes(point, pos, omega);
+    std::printf(
+        "disc kL = %.1f: heave avg %+.2e point %+.2e, pitch avg %+.2e point %+.2e (vs panel)\n", kl,
+        aa.heave / ap.heave - 1, an.heave / ap.heave - 1, aa.pitch / ap.pitch - 1,
+        an.pitch / ap.pitch - 1);
+    EXPECT_LT(std::abs(aa.heave / ap.heave - 1), 0.02) << kl;
+    EXPECT_LT(std::abs(aa.pitch / ap.pitch - 1), 0.05) << kl;
   }
 }
 

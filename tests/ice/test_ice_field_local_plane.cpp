@@ -8,10 +8,16 @@
 #include <memory>
 #include <vector>
 
+#include "core/block_registry.hpp"
+#include "core/errors.hpp"
 #include "core/integrator.hpp"
+#include "core/scenario.hpp"
 #include "core/system.hpp"
 #include "hydro/sea_state.hpp"
+#include "hydro/sea_state_reader.hpp"
+#include "ice/floe_field_generator.hpp"
 #include "ice/ice_field_block.hpp"
+#include "ice/register_ice_blocks.hpp"
 #include "verification/box_floe.hpp"
 
 namespace icesim {
@@ -210,6 +216,106 @@ TEST(IceFieldLocalPlane, LongWaveHeaveRaoMatchesThePanelModelAndTendsToOne) {
     // Long waves: the floe follows the surface, RAO -> 1 as (omega / omega_n)^2 -> 0 (here the
     // RAO differs from 1 by ~ (omega/omega_n)^2 (1 - ...) < 2 % at 20 L, < 1 % at 60 L).
     EXPECT_NEAR(local, 1.0, ratio < 30.0 ? 0.02 : 0.01) << "lambda/L = " << ratio;
+  }
+}
+
+// A small generated field of 10 m floes in a JONSWAP sea at the crab cases' mean period, linear
+// regime (Hs 1 m) and the band up to 2 omega_p (kL <= 1.1): heave and tilt of every floe with
+// local_plane against the panel model as built (~20 panels a floe), released from rest.
+TEST(IceFieldLocalPlane, FieldInJonswapWavesFollowsThePanelModel) {
+  hydro::WaveSpectrumParams sp;
+  sp.hs_m = 1.0;
+  sp.period_s = 12.0;  // Tp; T1 ~ 11 s (crab cases), peak wavelength 225 m, kL = 0.28
+  hydro::RealisationParams rp;
+  rp.components = 50;
+  rp.seed = 9;
+  rp.duration_s = 600.0;
+  rp.spreading_s = 8.0;
+  rp.omega_max_rad_s = 2.0 * 2.0 * M_PI / sp.period_s;
+  const auto sea = std::make_shared<hydro::SeaState>(sp, rp, hydro::SeaEnvironment{});
+  ice::FloeFieldParams fp;
+  fp.width_m = fp.length_m = 40.0;
+  fp.concentration = 0.4;
+  fp.floe_size_m = 10.0;
+  fp.thickness_m = 0.5;
+  fp.seed = 4;
+  const ice::FloeField field = ice::generate_floe_field(fp).field;
+  ice::IceFieldParams p;  // default drag and added mass
+  p.hydro.panel_size_m = 0.0;
+  std::vector<std::vector<double>> z[2], tilt[2];
+  for (int m = 0; m < 2; ++m) {
+    p.hydro.model = m == 0 ? hydro::FloeHydroModel::panel : hydro::FloeHydroModel::local_plane;
+    Sim sim(field, p, sea, 0.05);
+    sim.start();
+    const std::size_t n = sim.block->floe_count();
+    z[m].assign(n, {});
+    tilt[m].assign(n, {});
+    while (sim.t < 20.0) {
+      sim.step();
+      const auto pos = sim.view()[sim.block->position_id()];
+      const auto q = sim.view()[sim.block->orientation_id()];
+      for (std::size_t i = 0; i < n; ++i) {
+        z[m][i].push_back(pos[3 * i + 2]);
+        // Tilt: the angle of the body z axis from the vertical, 2 asin(sqrt(qx^2 + qy^2)).
+        tilt[m][i].push_back(2.0 * std::asin(std::hypot(q[4 * i + 1], q[4 * i + 2]) /
+                                             std::hypot(std::hypot(q[4 * i], q[4 * i + 1]),
+                                                        std::hypot(q[4 * i + 2], q[4 * i + 3]))));
+      }
+    }
+  }
+  double dz = 0.0, rz = 0.0, dt = 0.0, rt = 0.0;
+  for (std::size_t i = 0; i < z[0].size(); ++i) {
+    for (std::size_t k = 0; k < z[0][i].size(); ++k) {
+      dz = std::max(dz, std::abs(z[1][i][k] - z[0][i][k]));
+      rz = std::max(rz, std::abs(z[0][i][k] - z[0][i][0]));
+      dt = std::max(dt, std::abs(tilt[1][i][k] - tilt[0][i][k]));
+      rt = std::max(rt, std::abs(tilt[0][i][k]));
+    }
+  }
+  std::printf(
+      "JONSWAP field (%zu floes, 20 s): max heave difference %.4f m of %.3f m range, max "
+      "tilt difference %.5f rad of %.4f rad\n",
+      z[0].size(), dz, rz, dt, rt);
+  EXPECT_GE(z[0].size(), 5u);
+  EXPECT_GT(rz, 0.3);  // the floes really ride the waves
+  // Measured 1.6 % of the heave range and 7 % of the largest tilt. The excitations agree within
+  // ~1e-3 up to kL = 1 (FloeLocalPlane.WaterplaneAverage...), but the reference is the coarse
+  // as-built mesh (a fan of long bottom triangles under a 3-point rule, itself off by O((kL)^2)
+  // at kL ~ 1), and the lightly damped pitch (T ~ 2 s) accumulates small differences over 20 s.
+  // Tolerances: about twice the measured values.
+  EXPECT_LT(dz, 0.03 * rz);
+  EXPECT_LT(dt, 0.14 * rt);
+}
+
+TEST(IceFieldLocalPlane, ScenarioKeySelectsTheModel) {
+  core::BlockRegistry reg;
+  core::register_core_blocks(reg);
+  ice::register_ice_blocks(reg);
+  reg.set_environment(hydro::make_environment);
+  const std::string text = R"(simulation:
+  duration: 0.1
+  integrator: {method: rk4, step: 0.05}
+blocks:
+  - type: ice_field
+    name: ice
+    field:
+      generate: {width: 30, length: 30, concentration: 0.4, floe_size: 8, thickness: 0.4}
+    hydro_model: local_plane
+)";
+  const core::Scenario sc = core::load_scenario_text(text, "floes.yaml", {}, reg);
+  const auto& blk = dynamic_cast<const ice::IceFieldBlock&>(sc.system->block(0));
+  EXPECT_EQ(blk.hydrodynamics().params().model, hydro::FloeHydroModel::local_plane);
+  EXPECT_EQ(blk.hydrodynamics().panel_count(), 0u);
+  const core::Scenario def =
+      core::load_scenario_text(text, "floes.yaml", {"blocks[0].hydro_model=panel"}, reg);
+  EXPECT_EQ(
+      dynamic_cast<const ice::IceFieldBlock&>(def.system->block(0)).hydrodynamics().params().model,
+      hydro::FloeHydroModel::panel);
+  try {
+    core::load_scenario_text(text, "floes.yaml", {"blocks[0].hydro_model=strip"}, reg);
+    FAIL() << "accepted hydro_model: strip";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("blocks[0].hydro_model"), std::string::npos) << e.what();
   }
 }
 
