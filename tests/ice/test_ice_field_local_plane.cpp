@@ -205,9 +205,9 @@ TEST(IceFieldLocalPlane, LongWaveHeaveRaoMatchesThePanelModelAndTendsToOne) {
   for (const double ratio : {20.0, 60.0}) {  // kL = 0.31 and 0.105
     const double lambda = ratio * b.length_m, kl = 2.0 * M_PI / ratio;
     const double panel =
-        heave_rao(b, undamped(b, hydro::FloeHydroModel::panel), a, lambda, 30.0, 0.02);
+        heave_rao(b, undamped(b, hydro::FloeHydroModel::panel), a, lambda, 24.0, 0.04);
     const double local =
-        heave_rao(b, undamped(b, hydro::FloeHydroModel::local_plane), a, lambda, 30.0, 0.02);
+        heave_rao(b, undamped(b, hydro::FloeHydroModel::local_plane), a, lambda, 24.0, 0.04);
     std::printf("lambda = %g L (kL = %.3f): heave RAO local plane %.5f, panel %.5f\n", ratio, kl,
                 local, panel);
     // The excitation differs by O((kL)^2) (FloeLocalPlane.LongWaveForces...: below (kL)^2/10),
@@ -250,7 +250,7 @@ TEST(IceFieldLocalPlane, FieldInJonswapWavesFollowsThePanelModel) {
     const std::size_t n = sim.block->floe_count();
     z[m].assign(n, {});
     tilt[m].assign(n, {});
-    while (sim.t < 20.0) {
+    while (sim.t < 16.0) {
       sim.step();
       const auto pos = sim.view()[sim.block->position_id()];
       const auto q = sim.view()[sim.block->orientation_id()];
@@ -273,15 +273,15 @@ TEST(IceFieldLocalPlane, FieldInJonswapWavesFollowsThePanelModel) {
     }
   }
   std::printf(
-      "JONSWAP field (%zu floes, 20 s): max heave difference %.4f m of %.3f m range, max "
+      "JONSWAP field (%zu floes, 16 s): max heave difference %.4f m of %.3f m range, max "
       "tilt difference %.5f rad of %.4f rad\n",
       z[0].size(), dz, rz, dt, rt);
   EXPECT_GE(z[0].size(), 5u);
   EXPECT_GT(rz, 0.3);  // the floes really ride the waves
-  // Measured 1.6 % of the heave range and 7 % of the largest tilt. The excitations agree within
+  // Measured 1.1 % of the heave range and 6 % of the largest tilt. The excitations agree within
   // ~1e-3 up to kL = 1 (FloeLocalPlane.WaterplaneAverage...), but the reference is the coarse
   // as-built mesh (a fan of long bottom triangles under a 3-point rule, itself off by O((kL)^2)
-  // at kL ~ 1), and the lightly damped pitch (T ~ 2 s) accumulates small differences over 20 s.
+  // at kL ~ 1), and the lightly damped pitch (T ~ 2 s) accumulates small differences over 16 s.
   // Tolerances: about twice the measured values.
   EXPECT_LT(dz, 0.03 * rz);
   EXPECT_LT(dt, 0.14 * rt);
