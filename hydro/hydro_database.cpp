@@ -78,6 +78,12 @@ void HydroDatabase::validate(const std::string& where, double symmetry_tolerance
   positive(g_m_s2, "g");
   positive(length_scale_m, "L");
   positive(water_depth_m, "water_depth");  // infinity allowed (deep water)
+  if (!std::isfinite(forward_speed_m_s) || forward_speed_m_s < 0.0) {
+    throw core::InputError(where + ".forward_speed: expected a finite speed >= 0 m/s, got " +
+                           std::to_string(forward_speed_m_s));
+  }
+  // At forward speed the radiation coefficients are not symmetric (STF 1970, Table 1).
+  const bool symmetric_radiation = forward_speed_m_s == 0.0;
   if (!std::isfinite(rho_kg_m3) || !std::isfinite(g_m_s2) || !std::isfinite(length_scale_m)) {
     throw core::InputError(where + ": rho, g and L must be finite");
   }
@@ -102,10 +108,10 @@ void HydroDatabase::validate(const std::string& where, double symmetry_tolerance
                            std::to_string(radiation_damping.size()));
   }
   for (std::size_t k = 0; k < nw; ++k) {
-    check_matrix(added_mass[k], where + ".added_mass[" + std::to_string(k) + "]", true,
-                 symmetry_tolerance);
+    check_matrix(added_mass[k], where + ".added_mass[" + std::to_string(k) + "]",
+                 symmetric_radiation, symmetry_tolerance);
     check_matrix(radiation_damping[k], where + ".radiation_damping[" + std::to_string(k) + "]",
-                 true, symmetry_tolerance);
+                 symmetric_radiation, symmetry_tolerance);
   }
   if (has_added_mass_inf) {
     check_matrix(added_mass_inf, where + ".added_mass_inf", true, symmetry_tolerance);

@@ -28,6 +28,11 @@ struct HydroDatabase {
   double g_m_s2 = 9.80665;
   double length_scale_m = 1.0;  // WAMIT's ULEN: the length used to make coefficients dimensionless
   double water_depth_m = std::numeric_limits<double>::infinity();  // infinity = deep water
+  // Forward speed of a speed-dependent database (strip theory at U > 0; docs/strip_theory.md):
+  // A(w), B(w) are then at the encounter frequency w_e = omega_rad_s[i] and may be non-symmetric
+  // (Salvesen, Tuck & Faltinsen 1970, Table 1: A35 != A53, B35 != B53), while the excitation is
+  // indexed by the wave frequency. 0: the usual zero-speed database.
+  double forward_speed_m_s = 0.0;
 
   std::vector<double> omega_rad_s;            // strictly ascending, positive, finite
   std::vector<core::Mat6> added_mass;         // A(w), one per frequency
@@ -67,7 +72,8 @@ struct HydroDatabase {
 
   // Throws core::InputError naming `where` and the offending entry when: reference values are not
   // positive and finite; frequencies are not strictly ascending, positive and finite; array sizes
-  // disagree; any value is not finite; A(w), A(0), A(inf), B(w) or C are not symmetric within
+  // disagree; any value is not finite; A(w) and B(w) (at zero forward speed only), A(0) or A(inf)
+  // are not symmetric within
   // symmetry_tolerance (relative to sqrt(|X_ii X_jj|) or the largest entry: zero-speed radiation
   // coefficients are symmetric, Newman 1977, Marine Hydrodynamics, ch. 6); or a radiation model is
   // invalid.

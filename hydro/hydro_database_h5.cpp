@@ -297,6 +297,8 @@ void write_hydro_database_h5(const HydroDatabase& db, const std::filesystem::pat
     w.scalar("/simulation_parameters/g", db.g_m_s2, "m/s^2");
     w.scalar("/simulation_parameters/water_depth", db.water_depth_m, "m (inf: deep water)");
     w.scalar("/simulation_parameters/L", db.length_scale_m, "m");
+    if (db.forward_speed_m_s != 0.0)
+      w.scalar("/simulation_parameters/forward_speed", db.forward_speed_m_s, "m/s");
     w.dataset("/hydro_coeffs/added_mass/all", {nw, 6, 6}, stack(db.added_mass).data(),
               kMixed6x6Mass);
     if (db.has_added_mass_inf) {
@@ -367,6 +369,8 @@ HydroDatabase read_hydro_database_h5(const std::filesystem::path& path) {
   db.g_m_s2 = r.scalar("/simulation_parameters/g");
   db.water_depth_m = r.scalar("/simulation_parameters/water_depth");
   db.length_scale_m = r.scalar("/simulation_parameters/L");
+  if (r.exists("/simulation_parameters/forward_speed"))  // absent: a zero-speed database
+    db.forward_speed_m_s = r.scalar("/simulation_parameters/forward_speed");
   db.added_mass = unstack(r.doubles("/hydro_coeffs/added_mass/all", {hnw, 6, 6}), nw);
   db.radiation_damping = unstack(r.doubles("/hydro_coeffs/radiation_damping/all", {hnw, 6, 6}), nw);
   if (r.exists("/hydro_coeffs/added_mass/inf_freq")) {

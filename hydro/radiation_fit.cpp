@@ -188,8 +188,10 @@ std::vector<RadiationPairModel> fit_radiation_models(HydroDatabase& db,
   for (int i = 0; i < 6; ++i) {
     for (int j = i; j < 6; ++j) {
       const std::vector<double> b = db.damping_curve(i, j);
+      const std::vector<double> bt = db.damping_curve(j, i);  // B_ji: differs at forward speed
       double bmax = 0.0;
-      for (double v : b) bmax = std::max(bmax, std::abs(v));
+      for (std::size_t n = 0; n < b.size(); ++n)
+        bmax = std::max({bmax, std::abs(b[n]), std::abs(bt[n])});
       const double scale =
           (peak[i] > 0.0 && peak[j] > 0.0) ? std::sqrt(peak[i] * peak[j]) : peak_all;
       const bool significant = bmax > options.negligible_coupling * scale && bmax > 0.0;
@@ -202,7 +204,14 @@ std::vector<RadiationPairModel> fit_radiation_models(HydroDatabase& db,
       if (!significant) continue;
       RadiationPairModel model = fit_radiation_pair(k, i, j, i == j, options);
       models.push_back(model);
-      if (i != j) {
+      if (i == j) continue;
+      // B_ji(w) = B_ij(w) at zero speed; at forward speed (STF 1970) they differ: fit B_ji alone.
+      double asym = 0.0;
+      for (std::size_t n = 0; n < b.size(); ++n) asym = std::max(asym, std::abs(bt[n] - b[n]));
+      if (asym > 1e-9 * bmax) {
+        models.push_back(
+            fit_radiation_pair(transform.compute(db.omega_rad_s, bt), j, i, false, options));
+      } else {
         model.force_dof = j;
         model.velocity_dof = i;
         models.push_back(std::move(model));

@@ -19,8 +19,8 @@ std::string deg(double rad) {
   return buf;
 }
 
-// Replaces m by its symmetric part and returns the relative antisymmetric part dropped.
-double symmetrise(core::Mat6& m) {
+// Returns the relative antisymmetric part of m; replaces m by its symmetric part if `apply`.
+double symmetrise(core::Mat6& m, bool apply = true) {
   double worst = 0.0;
   const double largest = m.cwiseAbs().maxCoeff();
   for (int i = 0; i < 6; ++i) {
@@ -31,7 +31,7 @@ double symmetrise(core::Mat6& m) {
       double scale = std::sqrt(std::abs(m(i, i) * m(j, j)));
       if (!(scale > 0.0)) scale = largest;
       worst = std::max(worst, 0.5 * diff / scale);
-      m(i, j) = m(j, i) = 0.5 * (m(i, j) + m(j, i));
+      if (apply) m(i, j) = m(j, i) = 0.5 * (m(i, j) + m(j, i));
     }
   }
   return worst;
@@ -65,10 +65,21 @@ HydroDatabase strip_database(const StripTheoryResult& r, const LoadingCondition&
   db.radiation_damping = r.damping;
   db.has_added_mass_inf = true;
   db.added_mass_inf = r.added_mass_infinite;
-  for (core::Mat6& m : db.added_mass)
-    rep.dropped_antisymmetry = std::max(rep.dropped_antisymmetry, symmetrise(m));
-  for (core::Mat6& m : db.radiation_damping)
-    rep.dropped_antisymmetry = std::max(rep.dropped_antisymmetry, symmetrise(m));
+  // At zero speed A and B are symmetric up to round-off: store the symmetric parts. At forward
+  // speed keep the full STF matrices (Table 1: A35 != A53, B35 != B53 through the U/w^2 terms).
+  db.forward_speed_m_s = r.forward_speed_m_s;
+  const bool keep_full = r.forward_speed_m_s > 0.0;
+  for (core::Mat6& m : db.added_mass) {
+    const double a = symmetrise(m, !keep_full);
+    (keep_full ? rep.antisymmetry : rep.dropped_antisymmetry) =
+        std::max(keep_full ? rep.antisymmetry : rep.dropped_antisymmetry, a);
+  }
+  for (core::Mat6& m : db.radiation_damping) {
+    const double a = symmetrise(m, !keep_full);
+    (keep_full ? rep.antisymmetry : rep.dropped_antisymmetry) =
+        std::max(keep_full ? rep.antisymmetry : rep.dropped_antisymmetry, a);
+  }
+  // A(inf) has no speed terms (they vanish as 1/w^2): symmetric at any speed.
   rep.dropped_antisymmetry = std::max(rep.dropped_antisymmetry, symmetrise(db.added_mass_inf));
   rep.dropped_damping_infinite_max = r.damping_infinite.cwiseAbs().maxCoeff();
 

@@ -15,11 +15,11 @@
 //  * rho and g are the loading condition's; A(0) is not given; C is the strip-theory restoring.
 // Forward speed U > 0: A(w) and B(w) are at the ENCOUNTER frequency w_e = omega_rad_s[i] while the
 // excitation X(w, beta) is indexed by the WAVE frequency w = omega_rad_s[i] and acts at
-// w_e = w - (w^2/g) U cos(beta) (Salvesen, Tuck & Faltinsen 1970). The database holds
-// symmetric matrices only, so the symmetric part of A, B and A(inf) is stored; the antisymmetric
-// speed couplings (STF Table 1, e.g. the U B33/w^2 terms of A35 and A53) and the constant
-// speed-dependent damping StripTheoryResult::damping_infinite are dropped, and their size is
-// reported. Use U > 0 databases for excitation at speed; prefer U = 0 for radiation.
+// w_e = w - (w^2/g) U cos(beta) (Salvesen, Tuck & Faltinsen 1970); HydroDatabase::forward_speed_m_s
+// is set to U. The full non-symmetric A(w), B(w) are stored (STF Table 1: the U/w^2 speed
+// couplings of A35, A53, B35, B53 and the U^2/w^2 terms of A55, B55); A(inf) is symmetrised (its
+// speed terms vanish); the constant speed-dependent damping StripTheoryResult::damping_infinite
+// is dropped and its size reported.
 #include "core/types.hpp"
 #include "hydro/body_plan.hpp"
 #include "hydro/hydro_database.hpp"
@@ -30,9 +30,10 @@ namespace icesim::hydro {
 struct StripDatabaseReport {
   core::Vec3 reference_point_m = core::Vec3::Zero();  // database origin in the body-plan frame
   bool forward_speed = false;  // some encounter frequency differs from its wave frequency
-  // Largest |X_ij - X_ji| / (2 sqrt(|X_ii X_jj|)) over A(w), B(w), A(inf): the relative size of
-  // what symmetrisation dropped (0 at zero speed).
+  // Largest |X_ij - X_ji| / (2 sqrt(|X_ii X_jj|)): over what symmetrisation dropped (A(w), B(w)
+  // at zero speed, round-off; A(inf) always), and over the kept A(w), B(w) at forward speed.
   double dropped_antisymmetry = 0.0;
+  double antisymmetry = 0.0;
   double dropped_damping_infinite_max = 0.0;  // largest |damping_infinite| entry (kg/s ...)
 };
 

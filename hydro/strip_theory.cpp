@@ -158,6 +158,7 @@ StripTheoryResult run_strip_theory(const BodyPlan& plan, const LoadingCondition&
   const HullHydrostatics& hs = r.hydrostatics;
   const double volume = hs.volume_m3;
   r.mass_kg = load.mass_kg > 0.0 ? load.mass_kg : rho * volume;
+  r.forward_speed_m_s = u;
   const double m = r.mass_kg;
   const double lcg = std::isnan(load.lcg_m) ? hs.lcb_m : load.lcg_m;
   const double x_ref = std::isnan(p.reference_x_m) ? lcg : p.reference_x_m;

@@ -56,6 +56,7 @@ struct StripTheoryResult {
       core::Vec3::Zero();  // in the body-plan frame (x from AP, z from keel)
   HullHydrostatics hydrostatics;
   double mass_kg = 0.0;
+  double forward_speed_m_s = 0.0;             // U of StripTheoryParams
   double surge_added_mass_coefficient = 0.0;  // Lamb's k1 of the equivalent spheroid
 };
 

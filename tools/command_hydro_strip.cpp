@@ -197,9 +197,9 @@ int command_hydro_strip(const std::vector<std::string>& args) {
   }
   if (rep.forward_speed)
     std::printf(
-        "forward speed: A, B at encounter frequency, X at wave frequency; stored symmetric "
-        "parts (dropped antisymmetry %.3g relative; dropped constant speed damping up to %.4g)\n",
-        rep.dropped_antisymmetry, rep.dropped_damping_infinite_max);
+        "forward speed: A, B at encounter frequency (full STF matrices, antisymmetry %.3g "
+        "relative), X at wave frequency; dropped constant speed damping up to %.4g\n",
+        rep.antisymmetry, rep.dropped_damping_infinite_max);
   std::printf("wrote %s\n", out.c_str());
   if (!wamit.empty())
     std::printf("wrote %s.1, %s.3, %s.hst (ULEN 1 m)\n", wamit.c_str(), wamit.c_str(),

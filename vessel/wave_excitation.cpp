@@ -20,6 +20,8 @@ WaveExcitation::WaveExcitation(const hydro::HydroDatabase& db, const hydro::Wave
   omega_table_ = db.omega_rad_s;
   heading_table_ = db.heading_rad;
   x_ = db.excitation;
+  // A forward-speed database (strip theory at U) tabulates X by the wave frequency.
+  by_wave_frequency_ = db.forward_speed_m_s > 0.0;
   const double lo = heading_table_.front(), hi = heading_table_.back();
   symmetric_ = lo >= -1e-9 && hi <= M_PI + 1e-9;
   periodic_ = !symmetric_ || (hi - lo) >= kTwoPi - 1e-9;
@@ -113,7 +115,8 @@ core::Vec6 WaveExcitation::force(double t, double x, double y, double psi, doubl
     const std::complex<double> e =
         amplitude_[m] * std::complex<double>(std::cos(arg), std::sin(arg));
     eta += e.real();
-    const Bracket k = bracket(we, beta);  // one table search per component, shared by the DOFs
+    // One table search per component, shared by the DOFs.
+    const Bracket k = bracket(by_wave_frequency_ ? omega_[m] : we, beta);
     if (k.zero) continue;
     for (int i = 0; i < 6; ++i) f[i] += (interpolate(i, k) * e).real();
   }

@@ -7,14 +7,17 @@
 //   w_e,m  = w - k U cos(beta_m)                    (encounter frequency, Fossen 2011 eq. 10.x)
 //   F_i    = sum_m Re{ X_i(w_e,m, beta_m) a exp(j (w t - k (x cos theta + y sin theta) - phi)) }
 // The phase uses the ship's instantaneous position, so at forward speed the force oscillates at
-// the encounter frequency by itself; X is looked up at w_e (the database is at zero speed: the
-// usual approximation, Fossen 2011 sec. 5.4). For w_e < 0 (waves overtaking) X(-w) = conj X(w)
-// (real response). X is interpolated linearly in frequency (held at the first tabulated value
-// below it, zero above the last: first-order forces of short waves vanish) and linearly in
-// heading (periodic when the headings cover the circle; when they lie within [0, pi], a
-// port-starboard symmetric hull is assumed: X_i(-beta) = X_i(beta) for surge, heave, pitch and
-// -X_i(beta) for sway, roll, yaw; Faltinsen 1990, Sea Loads, ch. 2). Forces are in the
-// seakeeping frame (x forward, y to port, z up; moments about the database origin).
+// the encounter frequency by itself; X is looked up at w_e for a zero-speed database (the usual
+// approximation, Fossen 2011 sec. 5.4; for w_e < 0, waves overtaking, X(-w) = conj X(w): a real
+// response), and at the wave frequency w for a forward-speed database
+// (HydroDatabase::forward_speed_m_s > 0: strip theory at speed U tabulates X(w, beta) by w and
+// already contains the speed effects; valid for a ship sailing near that speed). X is interpolated
+// linearly in frequency (held at the first tabulated value below it, zero above the last:
+// first-order forces of short waves vanish) and linearly in heading (periodic when the headings
+// cover the circle; when they lie within [0, pi], a port-starboard symmetric hull is assumed:
+// X_i(-beta) = X_i(beta) for surge, heave, pitch and -X_i(beta) for sway, roll, yaw; Faltinsen
+// 1990, Sea Loads, ch. 2). Forces are in the seakeeping frame (x forward, y to port, z up; moments
+// about the database origin).
 #include <complex>
 #include <vector>
 
@@ -52,7 +55,7 @@ class WaveExcitation {
 
   std::vector<double> omega_table_, heading_table_;
   std::vector<std::complex<double>> x_;  // [dof][iw][ib]
-  bool periodic_ = false, symmetric_ = false;
+  bool periodic_ = false, symmetric_ = false, by_wave_frequency_ = false;
   std::vector<double> amplitude_, omega_, k_, cos_dir_, sin_dir_, dir_, phase_;
 };
 

@@ -10,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "hydro/body_plan.hpp"
+#include "hydro/hydro_database_h5.hpp"
 #include "hydro/loading_condition_reader.hpp"
 #include "hydro/strip_database.hpp"
 #include "hydro/strip_theory.hpp"
@@ -92,7 +93,7 @@ TEST(StripDatabase, CopiesCoefficientsSortsHeadingsAndKeepsThePhaseConvention) {
   EXPECT_GT(x3.real(), 0.9 * db.hydrostatic_stiffness(2, 2));  // a sign or phase flip fails here
 }
 
-TEST(StripDatabase, ForwardSpeedStoresTheSymmetricPartAndReportsWhatWasDropped) {
+TEST(StripDatabase, ForwardSpeedKeepsTheNonSymmetricStfMatrices) {
   const double d = 4.0;
   StripTheoryParams p;
   p.forward_speed_m_s = 3.0;
@@ -102,13 +103,25 @@ TEST(StripDatabase, ForwardSpeedStoresTheSymmetricPartAndReportsWhatWasDropped) 
   StripDatabaseReport rep;
   const HydroDatabase db = strip_database(r, box_load(d), &rep);
   EXPECT_TRUE(rep.forward_speed);
-  // STF: A35 - A53 = -2 U B33^0 / w^2 ... is non-zero at speed, so something was dropped.
-  EXPECT_GT(rep.dropped_antisymmetry, 1e-3);
+  EXPECT_EQ(db.forward_speed_m_s, 3.0);
+  // STF: A35 - A53 = -2 U B33^0 / w^2 ... is non-zero at speed and is kept.
+  EXPECT_GT(rep.antisymmetry, 1e-3);
+  EXPECT_LT(rep.dropped_antisymmetry, 1e-9);  // A(inf) only: symmetric up to round-off
   for (std::size_t iw = 0; iw < 2; ++iw) {
-    EXPECT_DOUBLE_EQ(db.added_mass[iw](2, 4),
-                     0.5 * (r.added_mass[iw](2, 4) + r.added_mass[iw](4, 2)));
-    EXPECT_EQ(db.added_mass[iw](2, 4), db.added_mass[iw](4, 2));
+    EXPECT_EQ(db.added_mass[iw], r.added_mass[iw]);
+    EXPECT_EQ(db.radiation_damping[iw], r.damping[iw]);
+    EXPECT_NE(db.added_mass[iw](2, 4), db.added_mass[iw](4, 2));
   }
+  // The non-symmetric database survives the HDF5 round trip with its speed, and validates.
+  const std::string path = ::testing::TempDir() + "strip_speed.h5";
+  write_hydro_database_h5(db, path);
+  const HydroDatabase back = read_hydro_database_h5(path);
+  EXPECT_EQ(back.forward_speed_m_s, 3.0);
+  EXPECT_EQ(back.added_mass[1], db.added_mass[1]);
+  // Without the speed the same matrices are refused as non-symmetric.
+  HydroDatabase zero = db;
+  zero.forward_speed_m_s = 0.0;
+  EXPECT_THROW(zero.validate(), core::InputError);
   // Following seas at speed reach w_e <= 0 (NaN in strip theory): refused, naming the heading.
   p.headings_rad = {0.0};
   p.frequencies_rad_s = {0.5, 4.0};  // w_e = 4 - 16 * 3 / 9.81 = -0.89 rad/s at 4 rad/s

@@ -8,6 +8,7 @@
 
 #include "core/errors.hpp"
 #include "hydro/body_plan.hpp"
+#include "hydro/frank_close_fit.hpp"
 #include "hydro/hull_mesh_from_sections.hpp"
 #include "hydro/lewis_form.hpp"
 #include "hydro/section_hydrostatics.hpp"
@@ -135,6 +136,55 @@ TEST(StripTheory, BoxBargeHeaveNaturalPeriodAndLongWaveLimits) {
   const double w0 = 0.15;
   const double f_long = c33 - w0 * w0 * (m + r.added_mass[0](2, 2));
   EXPECT_NEAR(std::abs(r.excitation[0](2, 0)) / f_long, 1.0, 0.01);
+}
+
+// Constant-section barge, no transom terms: STF strip theory against the textbook forms of
+// Salvesen, Tuck & Faltinsen (1970, Table 1) with the 2-D coefficients a33, b33, a22, b22 of the
+// rectangle from Frank close-fit at the encounter frequency. Reference point at mid-length, so
+// int xi dxi = 0 and the speed terms stand alone:
+//   A33 = a33 L, B33 = b33 L; A35 = -U B33/w^2, A53 = +U B33/w^2; B35 = U A33, B53 = -U A33;
+//   A55 = a33 I2 + U^2/w^2 A33, B55 = b33 I2 + U^2/w^2 B33;
+//   A26 = +U B22/w^2, A62 = -U B22/w^2; B26 = -U A22, B62 = +U A22; A66 = a22 I2 + U^2/w^2 A22.
+// I2 = int xi^2 dxi by the trapezoidal rule over the stations, as the strip integration does:
+// exactly L^3/12 + L h^2/6 for a quadratic (trapezoid error (L h^2/12) f'').
+TEST(StripTheory, BargeSpeedTermsAreTheStfTextbookForms) {
+  const double l = 80.0, b = 16.0, t = 4.0, d = 8.0, u = 4.0;
+  const int stations = 11;
+  const BodyPlan plan = box_barge(l, b, d, stations);
+  const LoadingCondition load = loading(t, 4.0);
+  StripTheoryParams p;
+  p.frequencies_rad_s = {0.4, 0.9, 1.5};
+  p.headings_rad = {kPi};
+  p.transom_terms = false;
+  p.forward_speed_m_s = u;
+  const StripTheoryResult r = run_strip_theory(plan, load, p);
+  const double h = l / (stations - 1), i2 = l * l * l / 12.0 + l * h * h / 6.0;
+  FrankCloseFit section({0.5 * b, 0.5 * b}, {-t, 0.0}, p.frank);
+  for (std::size_t k = 0; k < p.frequencies_rad_s.size(); ++k) {
+    const double w = p.frequencies_rad_s[k];
+    const SectionCoefficients2d c = section.solve(w, kRho, kG);
+    const core::Mat6& a = r.added_mass[k];
+    const core::Mat6& bb = r.damping[k];
+    const double a33 = c.a33 * l, b33 = c.b33 * l, a22 = c.a22 * l, b22 = c.b22 * l;
+    const double q = u / (w * w);
+    // Same sections, same panels: round-off only (1e-9 of the scale of each entry).
+    auto near = [&](double got, double expected, double scale, const char* what) {
+      EXPECT_NEAR(got, expected, 1e-9 * scale) << what << " at w = " << w;
+    };
+    near(a(2, 2), a33, a33, "A33");
+    near(bb(2, 2), b33, b33, "B33");
+    near(a(2, 4), -q * b33, a33 * l, "A35");
+    near(a(4, 2), q * b33, a33 * l, "A53");
+    near(bb(2, 4), u * a33, a33 * l * w, "B35");
+    near(bb(4, 2), -u * a33, a33 * l * w, "B53");
+    near(a(4, 4), c.a33 * i2 + u * u / (w * w) * a33, a33 * l * l, "A55");
+    near(bb(4, 4), c.b33 * i2 + u * u / (w * w) * b33, b33 * l * l, "B55");
+    near(a(1, 5), q * b22, a22 * l, "A26");
+    near(a(5, 1), -q * b22, a22 * l, "A62");
+    near(bb(1, 5), -u * a22, a22 * l * w, "B26");
+    near(bb(5, 1), u * a22, a22 * l * w, "B62");
+    near(a(5, 5), c.a22 * i2 + u * u / (w * w) * a22, a22 * l * l, "A66");
+  }
 }
 
 // Wigley hull (L/B = 10, B/T = 1.6, C_B = 4/9). We found no published RAO table we could cite with
