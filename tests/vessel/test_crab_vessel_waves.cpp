@@ -13,11 +13,14 @@
 #include <cstdio>
 #include <memory>
 
+#include "core/scenario.hpp"
 #include "hydro/hydro_database_h5.hpp"
 #include "hydro/radiation_fit.hpp"
 #include "hydro/sea_state.hpp"
+#include "hydro/sea_state_reader.hpp"
 #include "run_system.hpp"
 #include "vessel/cummins_vessel_block.hpp"
+#include "vessel/register_vessel_blocks.hpp"
 
 namespace icesim::vessel {
 namespace {
@@ -203,6 +206,37 @@ TEST(CrabVesselInWaves, ForwardSpeedDatabaseIsNonSymmetricAndFittedPairwise) {
   const double asym = std::abs(b(2, 4) - b(4, 2));
   EXPECT_LT(std::abs(m35->frequency_response(w).real() - b(2, 4)), 0.5 * asym);
   EXPECT_LT(std::abs(m53->frequency_response(w).real() - b(4, 2)), 0.5 * asym);
+}
+
+// The example scenario: the crab vessel at 1.5 m/s in the JONSWAP sea builds from the shipped
+// database and runs; 60 s keep the test short (the full 300 s run is in docs/vessel.md).
+TEST(CrabVesselInWaves, ExampleScenarioRuns) {
+  core::BlockRegistry reg;
+  core::register_core_blocks(reg);
+  register_vessel_blocks(reg);
+  reg.set_environment(hydro::make_environment);
+  core::Scenario sc = core::load_scenario(
+      std::string(ICESIM_SOURCE_DIR) + "/scenarios/examples/crab_vessel_in_waves.yaml",
+      {"simulation.duration=60"}, reg);
+  core::System& sys = *sc.system;
+  ASSERT_EQ(sys.block_count(), 1u);
+  double max_heave = 0.0, speed_sum = 0.0;
+  int n = 0;
+  std::vector<double> last;
+  testing::run_system(sys, sc.settings.integrator, 60.0,
+                      [&](double t, const std::vector<double>& x) {
+                        last = x;
+                        max_heave = std::max(max_heave, std::abs(x[2]));
+                        if (t >= 20.0) {
+                          speed_sum += x[6];  // surge velocity u
+                          ++n;
+                        }
+                      });
+  for (double v : last) EXPECT_TRUE(std::isfinite(v));
+  // The PI speed control holds 1.5 m/s on average; the waves make u oscillate by ~0.3 m/s.
+  EXPECT_NEAR(speed_sum / n, 1.5, 0.2);
+  EXPECT_GT(max_heave, 0.2);  // Hs 3 m moves the ship
+  EXPECT_LT(max_heave, 3.0);
 }
 
 }  // namespace
