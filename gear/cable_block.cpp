@@ -360,7 +360,12 @@ void CableBlock::outputs(const core::StepContext& c, core::ConstStateView x,
   double len = x[top_len_][0];
   for (std::size_t j = 1; j < seg_l0_.size(); ++j) len += seg_l0_[j];
   y.set(length_out_, len);
-  y.set(entry_out_, water_entry_point(w_.x, w_.y, w_.z));
+  const core::Vec3 along = water_entry_point(w_.x, w_.y, w_.z);
+  y.set(entry_out_,
+        p_.water_entry == WaterEntryMethod::kTensionDirection
+            ? water_entry_from_direction(core::Vec3(w_.x[0], w_.y[0], w_.z[0]),
+                                         core::Vec3(w_.qx[0], w_.qy[0], w_.qz[0]), along)
+            : along);
   y.set(mass_out_, w_.mass_total);
   y.set(hauled_out_, x[hauled_][0]);
   y.set(bed_out_, w_.bed_force);
@@ -545,6 +550,13 @@ core::Vec3 CableBlock::water_entry_point(std::span<const double> x, std::span<co
     }
   }
   return {x[n - 1], y[n - 1], z[n - 1]};
+}
+
+core::Vec3 CableBlock::water_entry_from_direction(const core::Vec3& top, const core::Vec3& q,
+                                                  const core::Vec3& fallback) {
+  if (top.z() <= 0.0 || q.z() >= 0.0) return fallback;
+  const double s = -top.z() / q.z();  // top + s q has z = 0
+  return {top.x() + s * q.x(), top.y() + s * q.y(), 0.0};
 }
 
 core::EventResult CableBlock::after_step(const core::StepContext& c, core::StateBuffer& xb) {

@@ -70,6 +70,11 @@ class CableBlock final : public core::Block {
   // docs/gear.md); the bottom node when it never does, the top node when it starts submerged.
   static core::Vec3 water_entry_point(std::span<const double> x, std::span<const double> y,
                                       std::span<const double> z);
+  // Where the straight line from `top` along the unit direction `q` (the top segment's tension
+  // direction, from the top node to the next) reaches z = 0; `fallback` when it never does (top
+  // under water, or the line not going down).
+  static core::Vec3 water_entry_from_direction(const core::Vec3& top, const core::Vec3& q,
+                                               const core::Vec3& fallback);
 
  private:
   struct Segments {  // per segment, top to bottom

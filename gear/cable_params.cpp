@@ -151,6 +151,14 @@ CableParams CableParams::read(const core::ParamReader& r) {
   } else {
     r.mark_default("winch");
   }
+  if (auto w = r.optional_child("water_entry")) {
+    p.water_entry = w->choice("method", {"along_line", "tension_direction"}, "along_line") ==
+                            "tension_direction"
+                        ? WaterEntryMethod::kTensionDirection
+                        : WaterEntryMethod::kAlongLine;
+  } else {
+    r.mark_default("water_entry");
+  }
   try {
     p.validate();
   } catch (const core::InputError& e) {

@@ -42,6 +42,10 @@ struct PointMass {
 };
 
 enum class EndKind { kFixed, kFree, kAttached };
+// Water-entry point: where the line crosses z = 0 (interpolated between nodes), or where the
+// straight line from the top along the top segment's tension direction does (REFERENCES.md
+// sec. 5: "found from the direction of the tension at the gear's end").
+enum class WaterEntryMethod { kAlongLine, kTensionDirection };
 
 struct CableParams {
   std::vector<CableSection> sections{CableSection{}};
@@ -55,6 +59,7 @@ struct CableParams {
   double settling_damping_1_s = 0.0;  // artificial -c m v on every node, for static solutions
   SeabedParams seabed;
   WinchParams winch;
+  WaterEntryMethod water_entry = WaterEntryMethod::kAlongLine;
 
   int segment_count() const;
   double unstretched_length_m() const;

@@ -7,6 +7,7 @@
 
 #include "gear/cable_block.hpp"
 #include "tests/gear/cable_test_util.hpp"
+#include "tests/gear/uniform_current_water.hpp"
 
 namespace icesim::gear {
 namespace {
@@ -133,6 +134,50 @@ TEST(CableDynamics, SwingingLineKeepsEnergyWithImex) {
       "energy (imex_ark324, dt 0.02 s): worst drift %.3e J of swing energy %.3f J (%.4f %%)\n",
       worst, scale, 100 * worst / scale);
   EXPECT_LT(worst, 0.01 * scale);
+}
+
+TEST(CableDynamics, ImexSplitSumsToTheFullDerivatives) {
+  // explicit part + implicit part = derivatives() for a moving line in a current, partly on the
+  // seabed, with a winch: the System subtracts the implicit part, so nothing is counted twice.
+  CableSection s;
+  s.segments = 12;
+  s.segment_length_m = 1.0;
+  s.mass_per_length_kg_m = 0.5;
+  s.diameter_m = 0.02;
+  s.axial_stiffness_n = 1.0e5;
+  s.internal_damping_n_s = 50.0;
+  CableParams p;
+  p.sections = {s};
+  p.top_position_m = {0, 0, 1};
+  p.bottom_position_m = {3, 0, -10.5};
+  p.seabed.friction_coefficient = 0.5;
+  p.winch.enabled = true;
+  p.winch.speed_m_s = 0.3;
+  auto water = std::make_shared<testing::UniformCurrentWater>(core::Vec3(0.4, 0.1, 0), 10.0);
+  core::System sys;
+  auto& cable = static_cast<CableBlock&>(sys.add(std::make_unique<CableBlock>("line", p, water)));
+  sys.finalize();
+  std::vector<double> x(sys.state_size());
+  sys.initial_state(x);
+  for (std::size_t i = 0; i < cable.node_count(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      x[CableBlock::position_index(i, k)] += 0.01 * std::sin(3.0 * i + k);
+      x[CableBlock::velocity_index(i, k)] = 0.2 * std::cos(2.0 * i + k);
+    }
+  std::vector<double> f(x.size()), fe(x.size()), fi(x.size());
+  sys.evaluate(1.0, 1.0, 0.0, x, f);
+  sys.evaluate_explicit(1.0, 1.0, 0.0, x, fe);
+  sys.evaluate_implicit(1.0, x, fi);
+  double scale = 0.0, worst = 0.0, stiff = 0.0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    scale = std::max(scale, std::abs(f[k]));
+    worst = std::max(worst, std::abs(fe[k] + fi[k] - f[k]));
+    stiff = std::max(stiff, std::abs(fi[k]));
+  }
+  // Rounding only (the subtraction of two O(scale) numbers).
+  EXPECT_LT(worst, 1e-12 * scale);
+  EXPECT_GT(stiff, 0.0);  // the implicit part is not empty
+  EXPECT_EQ(sys.implicit_bandwidth(), 12u);
 }
 
 }  // namespace

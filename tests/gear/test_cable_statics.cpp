@@ -16,7 +16,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // dt 0: 0.8 x the method's stable step.
-void check_catenary(const std::string& method, double dt) {
+void check_catenary(const std::string& method, double dt, double t_end) {
   // 100 m chain-like line, anchor on a 30 m deep seabed, fairlead at the surface 80 m away.
   const double depth = 30.0, span = 80.0;
   CableSection s;
@@ -42,8 +42,8 @@ void check_catenary(const std::string& method, double dt) {
   sys.initial_state(x);
   const bool imex = method.rfind("imex_", 0) == 0;
   if (dt == 0) dt = 0.8 * (imex ? cable.explicit_part_step_limit() : cable.stable_step_limit());
-  testing::run_fixed(sys, x, method, dt, 80.0, [](double) {});
-  sys.evaluate_outputs(80.0, x);
+  testing::run_fixed(sys, x, method, dt, t_end, [](double) {});
+  sys.evaluate_outputs(t_end, x);
 
   const double area = 0.25 * kPi * s.diameter_m * s.diameter_m;
   const double w = (s.mass_per_length_kg_m - 1025.0 * area) * 9.80665;  // submerged weight, N/m
@@ -72,11 +72,12 @@ void check_catenary(const std::string& method, double dt) {
     for (int k = 0; k < 3; ++k) EXPECT_LT(std::abs(x[CableBlock::velocity_index(i, k)]), 1e-3);
 }
 
-TEST(CableStatics, ElasticCatenaryWithSeabedMatchesAnalytic) { check_catenary("rk4", 0.0); }
+TEST(CableStatics, ElasticCatenaryWithSeabedMatchesAnalytic) { check_catenary("rk4", 0.0, 80.0); }
 
 TEST(CableStatics, ElasticCatenaryWithSeabedMatchesAnalyticImex) {
-  // The IMEX step is 50 ms, ~300x the explicit axial limit of this line.
-  check_catenary("imex_ark324", 0.05);
+  // The IMEX step is 50 ms, ~11x the explicit axial limit of this line. Slow (~6-15 s on the
+  // shared machine): the slack start falling onto the seabed forces many step halvings.
+  check_catenary("imex_ark324", 0.05, 80.0);
 }
 
 TEST(CableStatics, WeightedRopeInCurrentSettlesAtDragAngle) {

@@ -5,8 +5,10 @@
 #include <random>
 
 #include "core/errors.hpp"
+#include "core/system.hpp"
 #include "gear/cable_block.hpp"
 #include "gear/water_entry.hpp"
+#include "tests/gear/uniform_current_water.hpp"
 
 namespace icesim::gear {
 namespace {
@@ -25,6 +27,45 @@ TEST(WaterEntry, InterpolatesTheSurfaceCrossingFromTheTop) {
   const std::vector<double> zs{-1, -2, -3, -4, -5}, za{5, 4, 3, 2, 1};
   EXPECT_EQ(CableBlock::water_entry_point(x, y, zs).x(), 0.0);
   EXPECT_EQ(CableBlock::water_entry_point(x, y, za).x(), 10.0);
+}
+
+TEST(WaterEntry, TensionDirectionAndAlongLineAgreeOnAStraightInclinedLine) {
+  // A taut straight line from (0, 0, 5) to (10, 4, -5): both methods find its crossing at
+  // (5, 2, 0), the along-line one by interpolating between nodes, the other along the top
+  // segment's direction; exact up to rounding.
+  for (const auto method : {WaterEntryMethod::kAlongLine, WaterEntryMethod::kTensionDirection}) {
+    CableSection s;
+    s.segments = 7;                                       // no node at the crossing
+    s.segment_length_m = std::sqrt(216.0) / 7.0 * 0.999;  // taut
+    CableParams p;
+    p.sections = {s};
+    p.top_end = EndKind::kFixed;
+    p.bottom_end = EndKind::kFixed;
+    p.top_position_m = {0, 0, 5};
+    p.bottom_position_m = {10, 4, -5};
+    p.water_entry = method;
+    auto water = std::make_shared<testing::UniformCurrentWater>();
+    core::System sys;
+    sys.add(std::make_unique<CableBlock>("line", p, water));
+    sys.finalize();
+    std::vector<double> x(sys.state_size());
+    sys.initial_state(x);
+    sys.evaluate_outputs(0.0, x);
+    const auto& ports = sys.block(0).output_ports();
+    std::size_t off = 0;
+    for (const auto& port : ports)
+      if (port.name == "water_entry") off = port.offset;
+    const auto out = sys.outputs_of(0);
+    EXPECT_NEAR(out[off], 5.0, 1e-12) << static_cast<int>(method);
+    EXPECT_NEAR(out[off + 1], 2.0, 1e-12) << static_cast<int>(method);
+    EXPECT_EQ(out[off + 2], 0.0);
+  }
+  // The direction method falls back when the top is under water.
+  const core::Vec3 f(1, 2, 3);
+  EXPECT_EQ(CableBlock::water_entry_from_direction({0, 0, -1}, {0, 0, -1}, f), f);
+  // And differs from interpolation on a curved line: from (0, 0, 2) along (0.6, 0, -0.8).
+  const core::Vec3 q = CableBlock::water_entry_from_direction({0, 0, 2}, {0.6, 0, -0.8}, f);
+  EXPECT_NEAR(q.x(), 1.5, 1e-12);
 }
 
 TEST(WaterEntry, TrackerExpressesPointsInVesselFrameRelativeToTip) {
