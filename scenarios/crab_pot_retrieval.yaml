@@ -86,42 +86,44 @@ blocks:
     name: gear
     # The pot string (REFERENCES.md sec. 5): 10 m rope segments with a heavier, shorter 2 m section
     # for each of 16 pots (60 kg each, 40 m apart), 792 m in all: enough for the slowest case
+    # A pot section's diameter (0.08 m) gives the pot's steel volume (0.01 m3, so it sinks); its
+    # cd_normal of 7.5 on the 0.16 m2 projected area gives the pot frame's drag area of 1.2 m2.
     # (1.0 m/s for about 560 s). It starts as a straight line from the crane tip towards the seabed
     # ahead and settles onto the bed in the first minute. Rope stiffness and segment length keep
     # the explicit axial limit (icesim check prints it) above the contact step.
     sections:
       - {segments: 12, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}  # the riser from the crane tip to the first pot
-      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 1
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.08, ea: 2.5e5, internal_damping: 300, cd_normal: 7.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 1
       - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
-      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 2
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.08, ea: 2.5e5, internal_damping: 300, cd_normal: 7.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 2
       - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
-      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 3
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.08, ea: 2.5e5, internal_damping: 300, cd_normal: 7.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 3
       - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
-      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 4
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.08, ea: 2.5e5, internal_damping: 300, cd_normal: 7.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 4
       - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
-      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 5
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.08, ea: 2.5e5, internal_damping: 300, cd_normal: 7.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 5
       - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
-      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 6
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.08, ea: 2.5e5, internal_damping: 300, cd_normal: 7.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 6
       - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
-      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 7
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.08, ea: 2.5e5, internal_damping: 300, cd_normal: 7.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 7
       - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
-      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 8
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.08, ea: 2.5e5, internal_damping: 300, cd_normal: 7.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 8
       - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
-      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 9
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.08, ea: 2.5e5, internal_damping: 300, cd_normal: 7.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 9
       - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
-      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 10
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.08, ea: 2.5e5, internal_damping: 300, cd_normal: 7.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 10
       - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
-      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 11
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.08, ea: 2.5e5, internal_damping: 300, cd_normal: 7.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 11
       - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
-      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 12
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.08, ea: 2.5e5, internal_damping: 300, cd_normal: 7.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 12
       - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
-      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 13
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.08, ea: 2.5e5, internal_damping: 300, cd_normal: 7.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 13
       - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
-      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 14
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.08, ea: 2.5e5, internal_damping: 300, cd_normal: 7.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 14
       - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
-      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 15
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.08, ea: 2.5e5, internal_damping: 300, cd_normal: 7.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 15
       - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
-      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.8, ea: 2.5e5, internal_damping: 300, cd_normal: 1.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 16
+      - {segments: 1, segment_length: 2.0, mass_per_length: 30.0, diameter: 0.08, ea: 2.5e5, internal_damping: 300, cd_normal: 7.5, cd_tangential: 0.5, ca_normal: 1.0}  # pot 16
       - {segments: 4, segment_length: 10.0, mass_per_length: 0.5, diameter: 0.02, ea: 2.5e5, internal_damping: 300, cd_normal: 1.2, cd_tangential: 0.01, ca_normal: 1.0}
     top: {end: attached, attachment_point: [10.0, -8.0, 7.2], position: [10.0, -8.0, 7.2]}
     bottom: {end: free, position: [778.9, -8.0, -99.0]}

@@ -73,10 +73,8 @@ std::string ResultsFile::read_string(const std::string& name) const {
   if (H5Tget_class(type.id) != H5T_STRING)
     throw core::InputError(path_ + ": " + name + ": expected a string");
   if (H5Tis_variable_str(type.id) > 0) {
-    char* text = nullptr;
-    const Handle mem{H5Tcopy(H5T_C_S1), H5Tclose};
-    H5Tset_size(mem.id, H5T_VARIABLE);
-    if (H5Dread(ds.id, mem.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, &text) < 0 || text == nullptr)
+    char* text = nullptr;  // read with the file's own type: no character-set conversion
+    if (H5Dread(ds.id, type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, &text) < 0 || text == nullptr)
       throw core::InputError(path_ + ": " + name + ": cannot be read as a string");
     std::string s(text);
     H5free_memory(text);
