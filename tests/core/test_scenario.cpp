@@ -77,7 +77,8 @@ TEST(Scenario, UnknownBlockTypeListsTheChoices) {
   std::string text = kGood;
   text.replace(text.find("rigid_body"), 10, "rigid_bod");
   EXPECT_EQ(error_of(text),
-            "test.yaml:8:11: blocks[0].type: expected one of rigid_body, got rigid_bod");
+            "test.yaml:8:11: blocks[0].type: expected one of prescribed_motion, rigid_body, got "
+            "rigid_bod");
 }
 
 TEST(Scenario, YamlSyntaxErrorIsLocated) {
