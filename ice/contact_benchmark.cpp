@@ -38,6 +38,10 @@ std::string ContactBenchmarkResult::report() const {
   o << "candidate pairs per floe-step: " << mean_candidate_pairs / nf
     << ", contacts per floe-step: " << mean_contacts / nf << " (per step: " << mean_candidate_pairs
     << " candidates, " << mean_contacts << " contacts)\n";
+  // Cost per contact, to compare fields whose packs close to different contact densities.
+  if (mean_contacts > 0.0)
+    o << "ns per contact (whole step, per core): "
+      << 1e9 * cpu_s / (mean_contacts * static_cast<double>(steps)) << "\n";
   // Phase timers are wall-clock: shares of the wall time.
   auto pct = [&](double s) { return 100.0 * s / std::max(wall_s, 1e-300); };
   o << "time split: pose " << pct(pose_s) << " %, broadphase " << pct(broadphase_s)
