@@ -32,7 +32,8 @@ environment:
     hs: 3.0             # m
     t1: 11.0            # s, mean period
     direction: 152      # deg, towards: from 28 deg on the starboard bow
-    components: 60
+    components: 40
+    omega_max: 1.2      # rad/s, 2.5 x the peak: shorter waves than the floes resolve (docs/floes.md)
     seed: 7
   current:
     velocity: [-0.221, 0.117, 0.0]  # m/s, 0.25 m/s towards 152 deg: carries the ice over the string
@@ -79,7 +80,10 @@ blocks:
     hull: {mesh: vessels/crab_vessel/hull.stl}
     regions:
       - {name: starboard, x: [-31.5, 31.5], y: [-20.0, 0.0]}
-      - {name: critical, x: [0.0, 20.0], y: [-16.0, -8.0]}
+      # The study's 20 m x 8 m, centred on this ship's 95 % water-entry rectangle, which
+      # `icesim water-entry` gives from crab_pot_water_entry.yaml as x [3.04, 14.77],
+      # y [-8.38, -7.33] m (vessel frame, t >= 60 s): centre (8.9, -7.85).
+      - {name: critical, x: [-1.1, 18.9], y: [-11.85, -3.85]}
       - {name: approach, x: [31.5, 1000.0], y: [-20.0, 0.0]}  # ahead of the starboard region
     stop_when_empty: {regions: [approach, starboard], after: 20}  # s: stop once the ice has passed
   - type: cable
