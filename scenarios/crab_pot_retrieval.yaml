@@ -84,7 +84,10 @@ blocks:
       # `icesim water-entry` gives from crab_pot_water_entry.yaml as x [3.04, 14.77],
       # y [-8.38, -7.33] m (vessel frame, t >= 60 s): centre (8.9, -7.85).
       - {name: critical, x: [-1.1, 18.9], y: [-11.85, -3.85]}
-      - {name: approach, x: [31.5, 1000.0], y: [-20.0, 0.0]}  # ahead of the starboard region
+      # Ahead of the starboard region, wide enough to hold every floe that will still drift into it:
+      # relative to the ship the ice moves aft at (U + 0.22) m/s and to port at 0.12 m/s, so a
+      # floe 600 m ahead enters the band 58 m further to port at U = 1 m/s.
+      - {name: approach, x: [31.5, 1000.0], y: [-80.0, 0.0]}
     stop_when_empty: {regions: [approach, starboard], after: 20}  # s: stop once the ice has passed
   - type: cable
     name: gear
