@@ -18,6 +18,7 @@
 #include "ice/floe_field_generator.hpp"
 #include "ice/ice_field_block.hpp"
 #include "ice/register_ice_blocks.hpp"
+#include "tests/ice/box_floe_sim.hpp"
 #include "verification/box_floe.hpp"
 
 namespace icesim {
@@ -26,71 +27,16 @@ namespace {
 using core::Vec2;
 using core::Vec3;
 
-ice::FloeField box_field(const verification::BoxFloe& b) {
-  const double hl = 0.5 * b.length_m, hw = 0.5 * b.width_m;
-  ice::FloeField f;
-  f.add_floe(std::vector<Vec2>{{-hl, -hw}, {hl, -hw}, {hl, hw}, {-hl, hw}}, b.thickness_m);
-  return f;
-}
-
-hydro::SeaEnvironment environment(const verification::BoxFloe& b) {
-  hydro::SeaEnvironment env;
-  env.density_kg_m3 = b.water_density_kg_m3;
-  env.gravity_m_s2 = b.gravity_m_s2;
-  env.stretching = hydro::Stretching::none;
-  return env;
-}
-
-std::shared_ptr<const core::WaterKinematics> regular_wave(const verification::BoxFloe& b,
-                                                          double amplitude_m, double wavelength_m) {
-  hydro::WaveComponents c;
-  const double k = 2.0 * M_PI / wavelength_m;
-  c.amplitude_m = {amplitude_m};
-  c.k_rad_m = {k};
-  c.omega_rad_s = {std::sqrt(b.gravity_m_s2 * k)};
-  c.direction_rad = {0.0};
-  c.phase_rad = {0.0};
-  return std::make_shared<hydro::SeaState>(c, environment(b));
-}
+using ice_testing::box_field;
+using ice_testing::environment;
+using ice_testing::regular_wave;
+using ice_testing::Sim;
 
 ice::IceFieldParams undamped(const verification::BoxFloe& b, hydro::FloeHydroModel model) {
-  ice::IceFieldParams p;
-  p.density_kg_m3 = b.ice_density_kg_m3;
-  p.hydro.drag_coefficient = p.hydro.vertical_drag_coefficient = p.hydro.skin_friction_coefficient =
-      0.0;
-  p.hydro.panel_size_m = 0.5;
+  ice::IceFieldParams p = ice_testing::undamped(b);
   p.hydro.model = model;
   return p;
 }
-
-struct Sim {
-  core::System system;
-  ice::IceFieldBlock* block = nullptr;
-  std::vector<double> x;
-  std::unique_ptr<core::Integrator> integrator;
-  double t = 0.0;
-
-  Sim(const ice::FloeField& field, const ice::IceFieldParams& p,
-      std::shared_ptr<const core::WaterKinematics> water, double dt) {
-    auto b = std::make_unique<ice::IceFieldBlock>("ice", field, p, std::move(water));
-    block = b.get();
-    system.add(std::move(b));
-    system.finalize();
-    x.resize(system.state_size());
-    system.initial_state(x);
-    core::IntegratorSettings s;
-    s.method = "rk4";
-    s.step_s = dt;
-    integrator = std::make_unique<core::Integrator>(system, s);
-  }
-  void start() { integrator->start(t, x); }
-  void step() { t = integrator->step(1e300, x); }
-  core::ConstStateView view() const { return core::ConstStateView(x, block->state_segments()); }
-  std::span<double> segment(core::StateId id) {
-    return core::StateView(x, block->state_segments())[id];
-  }
-  double z() const { return view()[block->position_id()][2]; }
-};
 
 TEST(IceFieldLocalPlane, HeavePeriodAndEnergyInCalmWater) {
   const verification::BoxFloe b;
