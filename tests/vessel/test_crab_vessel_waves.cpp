@@ -19,6 +19,7 @@
 #include "hydro/sea_state.hpp"
 #include "hydro/sea_state_reader.hpp"
 #include "run_system.hpp"
+#include "tests/vessel/regular_wave_fit.hpp"
 #include "vessel/cummins_vessel_block.hpp"
 #include "vessel/register_vessel_blocks.hpp"
 
@@ -60,31 +61,9 @@ VesselParams crab_params(std::shared_ptr<const hydro::HydroDatabase> db, double 
 }
 
 std::shared_ptr<hydro::SeaState> regular_wave(double a, double w, double dir, double g) {
-  hydro::WaveComponents c;
-  c.amplitude_m = {a};
-  c.omega_rad_s = {w};
-  c.k_rad_m = {w * w / g};  // deep water, as the strip theory
-  c.direction_rad = {dir};
-  c.phase_rad = {0.4};
-  hydro::SeaEnvironment env;
-  env.gravity_m_s2 = g;
-  return std::make_shared<hydro::SeaState>(c, env);
+  return vessel_testing::regular_wave(a, w, dir, g, 0.4);
 }
-
-// Amplitude of the w-component of z(t) (least squares on cos, sin, 1 over whole periods).
-double harmonic_amplitude(const std::vector<double>& t, const std::vector<double>& z, double w) {
-  Eigen::MatrixXd a(static_cast<Eigen::Index>(t.size()), 3);
-  Eigen::VectorXd b(static_cast<Eigen::Index>(t.size()));
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const auto r = static_cast<Eigen::Index>(i);
-    a(r, 0) = std::cos(w * t[i]);
-    a(r, 1) = std::sin(w * t[i]);
-    a(r, 2) = 1.0;
-    b(r) = z[i];
-  }
-  const Eigen::Vector3d c = a.colPivHouseholderQr().solve(b);
-  return std::hypot(c[0], c[1]);
-}
+using vessel_testing::harmonic_amplitude;
 
 // Linear interpolation of a tabulated curve at w (w inside the table).
 template <class T>

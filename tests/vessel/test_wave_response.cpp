@@ -10,37 +10,16 @@
 #include "hydro/sea_state.hpp"
 #include "run_system.hpp"
 #include "synthetic_ship.hpp"
+#include "tests/vessel/regular_wave_fit.hpp"
 #include "vessel/cummins_vessel_block.hpp"
 
 namespace icesim::vessel {
 namespace {
 
 std::shared_ptr<hydro::SeaState> regular_wave(double a, double w, double dir, double g) {
-  hydro::WaveComponents c;
-  c.amplitude_m = {a};
-  c.omega_rad_s = {w};
-  c.k_rad_m = {w * w / g};  // deep-water dispersion
-  c.direction_rad = {dir};
-  c.phase_rad = {0.3};
-  hydro::SeaEnvironment env;
-  env.gravity_m_s2 = g;
-  return std::make_shared<hydro::SeaState>(c, env);
+  return vessel_testing::regular_wave(a, w, dir, g, 0.3);
 }
-
-// Amplitude of the w-component of samples (least squares on cos, sin over whole periods).
-double harmonic_amplitude(const std::vector<double>& t, const std::vector<double>& z, double w) {
-  Eigen::MatrixXd a(static_cast<Eigen::Index>(t.size()), 3);
-  Eigen::VectorXd b(static_cast<Eigen::Index>(t.size()));
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const auto r = static_cast<Eigen::Index>(i);
-    a(r, 0) = std::cos(w * t[i]);
-    a(r, 1) = std::sin(w * t[i]);
-    a(r, 2) = 1.0;
-    b(r) = z[i];
-  }
-  const Eigen::Vector3d c = a.colPivHouseholderQr().solve(b);
-  return std::hypot(c[0], c[1]);
-}
+using vessel_testing::harmonic_amplitude;
 
 TEST(WaveResponse, SteadyHeaveMatchesFrequencyDomainRao) {
   const double g = 9.80665, amp = 0.5;
