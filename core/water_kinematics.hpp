@@ -25,6 +25,19 @@ class WaterKinematics {
                           std::span<double> w, std::span<double> ax, std::span<double> ay,
                           std::span<double> az, std::span<double> p_dyn) const = 0;
 
+  // kinematics() plus elevation() at the same points (eta[i] at (x[i], y[i])). Implementations
+  // that share work between the two (hydro::SeaState: one cos/sin per component and point)
+  // override it; the default calls both.
+  virtual void kinematics_with_elevation(double t, std::span<const double> x,
+                                         std::span<const double> y, std::span<const double> z,
+                                         std::span<double> u, std::span<double> v,
+                                         std::span<double> w, std::span<double> ax,
+                                         std::span<double> ay, std::span<double> az,
+                                         std::span<double> p_dyn, std::span<double> eta) const {
+    kinematics(t, x, y, z, u, v, w, ax, ay, az, p_dyn);
+    elevation(t, x, y, eta);
+  }
+
   virtual double water_density() const = 0;  // kg/m3
   virtual double gravity() const = 0;        // m/s2
   virtual double water_depth() const = 0;    // m; +infinity for deep water

@@ -231,8 +231,8 @@ void CableBlock::compute(const core::StepContext& c, core::ConstStateView xs) co
 
   // Water at all nodes in one batch call.
   if (water_) {
-    water_->kinematics(t, w.x, w.y, w.z, w.u, w.v, w.w, w.ax, w.ay, w.az, w.pd);
-    water_->elevation(t, w.x, w.y, w.eta);
+    water_->kinematics_with_elevation(t, w.x, w.y, w.z, w.u, w.v, w.w, w.ax, w.ay, w.az, w.pd,
+                                      w.eta);
   }
 
   std::fill(w.fx.begin(), w.fx.end(), 0.0);
@@ -457,8 +457,8 @@ void CableBlock::implicit_derivatives(double t, core::ConstStateView xs, core::S
   // far less than the waves' length scales, and every call at that time sees the same values,
   // so the explicit part (derivatives() minus this) and ARKODE's implicit stage values agree.
   if (water_ && w.eta_t != t) {
-    water_->elevation(t, w.x, w.y, w.eta);
-    water_->kinematics(t, w.x, w.y, w.z, w.u, w.v, w.w, w.ax, w.ay, w.az, w.pd);
+    water_->kinematics_with_elevation(t, w.x, w.y, w.z, w.u, w.v, w.w, w.ax, w.ay, w.az, w.pd,
+                                      w.eta);
     w.eta_t = t;
   }
   const double top_len = xs[top_len_][0];

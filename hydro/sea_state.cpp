@@ -53,7 +53,7 @@ SeaState::SeaState(WaveComponents components, const SeaEnvironment& env)
 void SeaState::precompute() {
   const std::size_t n = components_.size();
   for (auto* v : {&kx_, &ky_, &k_, &omega_, &phase_, &cos_dir_, &sin_dir_, &a_, &a_omega_,
-                  &a_omega2_, &rho_g_a_, &inv_sinh_, &inv_cosh_})
+                  &a_omega2_, &rho_g_a_, &inv_sinh_, &inv_cosh_, &exp_2kh_})
     v->resize(n);
   amplitude_sum_ = 0.0;
   const double h = env_.depth_m;
@@ -75,6 +75,7 @@ void SeaState::precompute() {
     // cosh k(z+h)/sinh kh = (e^kz + e^-k(z+2h)) / (1 - e^-2kh), and likewise for the others:
     // the exponent form never overflows (z >= -h) and tends to e^kz in deep water.
     const double e2 = std::isinf(h) ? 0.0 : std::exp(-2.0 * k * h);
+    exp_2kh_[i] = e2;
     inv_sinh_[i] = 1.0 / (1.0 - e2);
     inv_cosh_[i] = 1.0 / (1.0 + e2);
     amplitude_sum_ += a;
@@ -100,49 +101,72 @@ void SeaState::kinematics(double t, std::span<const double> x, std::span<const d
                           std::span<const double> z, std::span<double> u, std::span<double> v,
                           std::span<double> w, std::span<double> ax, std::span<double> ay,
                           std::span<double> az, std::span<double> p_dyn) const {
+  kinematics_with_elevation(t, x, y, z, u, v, w, ax, ay, az, p_dyn, {});
+}
+
+void SeaState::kinematics_with_elevation(double t, std::span<const double> x,
+                                         std::span<const double> y, std::span<const double> z,
+                                         std::span<double> u, std::span<double> v,
+                                         std::span<double> w, std::span<double> ax,
+                                         std::span<double> ay, std::span<double> az,
+                                         std::span<double> p_dyn, std::span<double> eta) const {
   const std::size_t m = x.size();
   if (y.size() != m || z.size() != m || u.size() != m || v.size() != m || w.size() != m ||
-      ax.size() != m || ay.size() != m || az.size() != m || p_dyn.size() != m)
+      ax.size() != m || ay.size() != m || az.size() != m || p_dyn.size() != m ||
+      (!eta.empty() && eta.size() != m))
     throw core::RunError("SeaState::kinematics: point and output spans differ in length");
   if (std::isinf(env_.depth_m))
-    kinematics_chunks<true>(t, x, y, z, u, v, w, ax, ay, az, p_dyn);
+    kinematics_chunks<true>(t, x, y, z, u, v, w, ax, ay, az, p_dyn, eta);
   else
-    kinematics_chunks<false>(t, x, y, z, u, v, w, ax, ay, az, p_dyn);
+    kinematics_chunks<false>(t, x, y, z, u, v, w, ax, ay, az, p_dyn, eta);
 }
 
 // Points are processed in chunks of chunk_points with the components outer and the chunk's
 // points inner: bench_sea_state measured this order ~1.3x faster than points outer (busy shared
 // machine, so roughly), the inner loop is branch-free, and the stack chunk needs no allocation.
+// Each component's cos/sin is computed once per point: the elevation pass (needed for stretching,
+// for points near the surface and for eta_out) keeps them in a per-thread cache that the
+// kinematics pass reads; and e^-k(z+2h) = e^-2kh / e^kz costs a division instead of a second exp.
 template <bool Deep>
 void SeaState::kinematics_chunks(double t, std::span<const double> x, std::span<const double> y,
                                  std::span<const double> z, std::span<double> u,
                                  std::span<double> v, std::span<double> w, std::span<double> ax,
                                  std::span<double> ay, std::span<double> az,
-                                 std::span<double> p_dyn) const {
-  constexpr std::size_t chunk_points = 256;
+                                 std::span<double> p_dyn, std::span<double> eta_out) const {
+  constexpr std::size_t chunk_points = 128;
   const double h = env_.depth_m;
   const bool wheeler = env_.stretching == Stretching::wheeler;
   const std::size_t n = a_.size();
   const std::size_t m = x.size();
   const core::Vec3& cur = env_.current_m_s;
+  thread_local std::vector<double> cache;
+  if (cache.size() < 2 * n * chunk_points) cache.resize(2 * n * chunk_points);
+  double* cc = cache.data();
+  double* cs = cache.data() + n * chunk_points;
   std::array<double, chunk_points> eta{}, ze{}, su{}, sv{}, sw{}, sax{}, say{}, saz{}, sp{};
 
   for (std::size_t p0 = 0; p0 < m; p0 += chunk_points) {
     const std::size_t q = std::min(chunk_points, m - p0);
     const double* xp = x.data() + p0;
     const double* yp = y.data() + p0;
-    // The elevation is needed for stretching and for points that may lie above the surface.
-    bool need_eta = wheeler;
+    bool need_eta = wheeler || !eta_out.empty();
     for (std::size_t j = 0; j < q; ++j) {
       ze[j] = Deep ? z[p0 + j] : std::max(z[p0 + j], -h);  // below the bed: the bed values
       need_eta = need_eta || ze[j] > -amplitude_sum_;
       eta[j] = 0.0;
     }
     if (need_eta) {
-      for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t j = 0; j < q; ++j)
-          eta[j] += a_[i] * std::cos(kx_[i] * xp[j] + ky_[i] * yp[j] - omega_[i] * t +
-                                     phase_[i]);  // Airy eta
+      for (std::size_t i = 0; i < n; ++i) {
+        const double kx = kx_[i], ky = ky_[i], ph = phase_[i] - omega_[i] * t, a = a_[i];
+        double* ci = cc + i * chunk_points;
+        double* si = cs + i * chunk_points;
+        for (std::size_t j = 0; j < q; ++j) {
+          const double psi = kx * xp[j] + ky * yp[j] + ph;
+          ci[j] = std::cos(psi);
+          si[j] = std::sin(psi);
+          eta[j] += a * ci[j];  // Airy eta
+        }
+      }
     }
     for (std::size_t j = 0; j < q; ++j) {
       const double zp = std::min(ze[j], eta[j]);  // above the surface: the surface values
@@ -156,14 +180,23 @@ void SeaState::kinematics_chunks(double t, std::span<const double> x, std::span<
     }
     for (std::size_t i = 0; i < n; ++i) {
       const double kx = kx_[i], ky = ky_[i], k = k_[i], ph = phase_[i] - omega_[i] * t;
-      const double aw = a_omega_[i], aw2 = a_omega2_[i], rga = rho_g_a_[i];
+      const double aw = a_omega_[i], aw2 = a_omega2_[i], rga = rho_g_a_[i], e2 = exp_2kh_[i];
       const double is = inv_sinh_[i], ic = inv_cosh_[i], cd = cos_dir_[i], sd = sin_dir_[i];
+      const double* ci = cc + i * chunk_points;
+      const double* si = cs + i * chunk_points;
       for (std::size_t j = 0; j < q; ++j) {
-        const double psi = kx * xp[j] + ky * yp[j] + ph;
-        const double c = std::cos(psi);
-        const double sn = std::sin(psi);
+        double c, sn;
+        if (need_eta) {
+          c = ci[j];
+          sn = si[j];
+        } else {
+          const double psi = kx * xp[j] + ky * yp[j] + ph;
+          c = std::cos(psi);
+          sn = std::sin(psi);
+        }
         const double ep = std::exp(k * ze[j]);
-        const double em = Deep ? 0.0 : std::exp(-k * (ze[j] + 2.0 * h));
+        // e^-k(z+2h); e^kz underflows only where e^-2kh already has (kh > ~372), then 0.
+        const double em = Deep || e2 == 0.0 ? 0.0 : e2 / ep;
         const double ch = (ep + em) * is;  // cosh k(z+h) / sinh kh
         const double sh = (ep - em) * is;  // sinh k(z+h) / sinh kh
         const double pr = (ep + em) * ic;  // cosh k(z+h) / cosh kh
@@ -186,6 +219,7 @@ void SeaState::kinematics_chunks(double t, std::span<const double> x, std::span<
       ay[p0 + j] = say[j];
       az[p0 + j] = saz[j];
       p_dyn[p0 + j] = sp[j];
+      if (!eta_out.empty()) eta_out[p0 + j] = eta[j];
     }
   }
 }
@@ -291,7 +325,8 @@ void SeaState::surface_patch_chunks(double t, std::span<const double> x, std::sp
       for (std::size_t j = 0; j < q; ++j) {
         const double c = ci[j], sn = si[j];
         const double ep = std::exp(k * ze[j]);
-        const double em = Deep ? 0.0 : std::exp(-k * (ze[j] + 2.0 * h));
+        // e^-k(z+2h) = e^-2kh / e^kz, as kinematics_chunks.
+        const double em = Deep || exp_2kh_[i] == 0.0 ? 0.0 : exp_2kh_[i] / ep;
         const double ch = (ep + em) * is;  // cosh k(z+h) / sinh kh
         const double sh = (ep - em) * is;  // sinh k(z+h) / sinh kh
         const double uh = aw * ch * c;

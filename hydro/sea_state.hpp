@@ -80,6 +80,12 @@ class SeaState final : public core::WaterKinematics {
                   std::span<const double> z, std::span<double> u, std::span<double> v,
                   std::span<double> w, std::span<double> ax, std::span<double> ay,
                   std::span<double> az, std::span<double> p_dyn) const override;
+  // kinematics() and elevation() at the same points in one pass (each component's cos/sin once).
+  void kinematics_with_elevation(double t, std::span<const double> x, std::span<const double> y,
+                                 std::span<const double> z, std::span<double> u,
+                                 std::span<double> v, std::span<double> w, std::span<double> ax,
+                                 std::span<double> ay, std::span<double> az,
+                                 std::span<double> p_dyn, std::span<double> eta) const override;
 
   double water_density() const override { return env_.density_kg_m3; }
   double gravity() const override { return env_.gravity_m_s2; }
@@ -104,7 +110,8 @@ class SeaState final : public core::WaterKinematics {
   void kinematics_chunks(double t, std::span<const double> x, std::span<const double> y,
                          std::span<const double> z, std::span<double> u, std::span<double> v,
                          std::span<double> w, std::span<double> ax, std::span<double> ay,
-                         std::span<double> az, std::span<double> p_dyn) const;
+                         std::span<double> az, std::span<double> p_dyn,
+                         std::span<double> eta_out) const;
 
   template <bool Deep>
   void surface_patch_chunks(double t, std::span<const double> x, std::span<const double> y,
@@ -116,6 +123,7 @@ class SeaState final : public core::WaterKinematics {
   std::vector<double> kx_, ky_, k_, omega_, phase_, cos_dir_, sin_dir_;
   std::vector<double> a_, a_omega_, a_omega2_, rho_g_a_;
   std::vector<double> inv_sinh_, inv_cosh_;  // 1/(1 - e^-2kh), 1/(1 + e^-2kh)
+  std::vector<double> exp_2kh_;              // e^-2kh (0 in deep water)
   double amplitude_sum_ = 0.0;               // bound on |eta|
 };
 

@@ -174,6 +174,60 @@ TEST(SeaState, BatchEqualsPerPointCalls) {
   EXPECT_THROW(sea.kinematics(t, x, y, z, u, v, w, ax, ay, az, short_out), icesim::core::RunError);
 }
 
+// The fused pass (one cos/sin per component and point) returns what kinematics() and
+// elevation() return separately: the kinematics bit for bit (the same kernel), the elevation to
+// 1e-12 of the amplitude sum (only the grouping of the phase sum differs, a few ulps).
+TEST(SeaState, KinematicsWithElevationEqualsTheTwoCalls) {
+  for (const double depth : {40.0, inf}) {
+    for (const Stretching st : {Stretching::wheeler, Stretching::none}) {
+      const SeaState sea = irregular(depth, st);
+      const std::size_t n = 301;  // more than one chunk of points
+      std::vector<double> x(n), y(n), z(n), u(n), v(n), w(n), ax(n), ay(n), az(n), p(n), eta(n);
+      std::vector<double> u2(n), v2(n), w2(n), ax2(n), ay2(n), az2(n), p2(n), eta2(n);
+      double amplitude_sum = 0.0;
+      for (const double a : sea.components().amplitude_m) amplitude_sum += a;
+      for (std::size_t i = 0; i < n; ++i) {
+        x[i] = -300.0 + 2.1 * static_cast<double>(i);
+        y[i] = 40.0 * std::cos(0.2 * static_cast<double>(i));
+        z[i] = -39.0 + 0.14 * static_cast<double>(i);  // up to +3 m, above some crests
+      }
+      const double t = 123.4;
+      sea.kinematics(t, x, y, z, u, v, w, ax, ay, az, p);
+      sea.elevation(t, x, y, eta);
+      sea.kinematics_with_elevation(t, x, y, z, u2, v2, w2, ax2, ay2, az2, p2, eta2);
+      for (std::size_t i = 0; i < n; ++i) {
+        EXPECT_EQ(u[i], u2[i]);
+        EXPECT_EQ(v[i], v2[i]);
+        EXPECT_EQ(w[i], w2[i]);
+        EXPECT_EQ(ax[i], ax2[i]);
+        EXPECT_EQ(ay[i], ay2[i]);
+        EXPECT_EQ(az[i], az2[i]);
+        EXPECT_EQ(p[i], p2[i]);
+        EXPECT_NEAR(eta[i], eta2[i], 1e-12 * amplitude_sum);
+      }
+    }
+  }
+}
+
+// Finite but very deep water with short waves (k h ~ 2800): e^-2kh and, at the bed, e^kz
+// underflow to zero; the kinematics stay finite and equal the deep-water values near the surface
+// (the depth terms are below 1e-300 there) and vanish at the bed.
+TEST(SeaState, ShortWavesOverVeryDeepFiniteWaterStayFinite) {
+  const double depth = 3000.0, omega = 3.0;
+  const SeaState finite(regular_wave(0.5, omega, depth, 0.4, 0.1), environment(depth));
+  const SeaState deep(regular_wave(0.5, omega, inf, 0.4, 0.1), environment(inf));
+  for (const double zp : {-0.5, -5.0, -depth}) {
+    const PointKinematics a = finite.kinematics_at(2.0, Vec3(3.0, -1.0, zp));
+    const PointKinematics b = deep.kinematics_at(2.0, Vec3(3.0, -1.0, zp));
+    for (int i = 0; i < 3; ++i) {
+      ASSERT_TRUE(std::isfinite(a.velocity_m_s[i]) && std::isfinite(a.acceleration_m_s2[i]));
+      EXPECT_NEAR(a.velocity_m_s[i], b.velocity_m_s[i], 1e-12);
+      EXPECT_NEAR(a.acceleration_m_s2[i], b.acceleration_m_s2[i], 1e-12);
+    }
+    EXPECT_NEAR(a.dynamic_pressure_pa, b.dynamic_pressure_pa, 1e-8);
+  }
+}
+
 // Continuity du/dx + dv/dy + dw/dz = 0 and the linearised Euler/Bernoulli relations
 // rho du/dt = -dp/dx, rho dw/dt = -dp/dz, by central differences (step 1e-3 m, 1e-3 s). The
 // truncation error is ~ step^2 k^2 / 6 ~ 1e-7 of the terms and rounding ~ eps / step ~ 1e-13,
