@@ -1,5 +1,6 @@
 #include "ice/contact_law.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -97,20 +98,32 @@ void HystereticLinearParams::validate(const std::string& key) const {
   require(friction >= 0.0, key + ".friction", "a number >= 0", friction);
 }
 
+// Elastic-perfectly-plastic normal law: the overlap d splits into an elastic part d - d_p and a
+// crushed part d_p that never recovers (the crushed ice is gone). Without the split the cap alone
+// would be a reversible nonlinear spring: a floe crushed metres deep (a stem cutting into it)
+// would get the whole crushing work s_c A_c d back as kinetic energy on unloading, and in the crab
+// scenario such floes were thrown off the bow at 10-20 m/s. With it, the spring never stores more
+// than (s_c A_c)^2 / (2 k_ns), and unloading releases only that.
 ContactForce ViscoelasticPlasticLaw::evaluate(const ContactKinematics& k,
                                               const ContactHistoryState& h) const {
   ContactForce out;
   out.next = h;
   if (!(k.depth_m > 0.0)) return out;
   const double approach = -k.normal.dot(k.relative_velocity_m_s);
-  // Fn = k_ns d - k_nv v_n (Hopkins; v_n the separation rate, = -approach here)
-  double fn = params.normal_stiffness_n_m * k.depth_m + params.normal_damping_n_s_m * approach;
-  fn = fn > 0.0 ? fn : 0.0;                                       // never attractive
+  const double kn = params.normal_stiffness_n_m;
   const double cap = params.compressive_strength_pa * k.area_m2;  // |Fn| <= s_c A_c (Hopkins)
-  if (fn > cap) {
-    fn = cap;
+  // Fn = k_ns (d - d_p) - k_nv v_n (Hopkins; v_n the separation rate, = -approach here)
+  const double trial =
+      kn * (k.depth_m - h.plastic_overlap_m) + params.normal_damping_n_s_m * approach;
+  // Plastic flow: the crushed part grows until the spring alone is at the cap.
+  const double dp = std::max(h.plastic_overlap_m, k.depth_m - cap / kn);
+  double fn = kn * (k.depth_m - dp) + params.normal_damping_n_s_m * approach;
+  fn = fn > 0.0 ? fn : 0.0;  // never attractive
+  if (trial > cap || fn > cap) {
+    fn = std::min(fn, cap);
     out.plastic = true;
   }
+  out.next.plastic_overlap_m = dp;
   out.normal_force_n = fn;
   tangential(k, h, params.tangential_stiffness_n_m, 0.0, params.friction, fn, out);
   out.force_on_a_n = -fn * k.normal + out.tangential_force_n;

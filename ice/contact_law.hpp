@@ -28,7 +28,8 @@ struct ContactKinematics {
 // What a pair remembers between accepted steps.
 struct ContactHistoryState {
   core::Vec3 tangential_force_n = core::Vec3::Zero();  // tangential spring force on A
-  double max_depth_m = 0.0;  // largest overlap of this contact (hysteretic law)
+  double max_depth_m = 0.0;        // largest overlap of this contact (hysteretic law)
+  double plastic_overlap_m = 0.0;  // permanent (crushed) part of the overlap (viscoelastic-plastic)
 };
 
 struct ContactForce {

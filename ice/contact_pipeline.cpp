@@ -400,6 +400,7 @@ void ContactPipeline::commit(const FloeSoA& floes, std::span<const core::Pose> h
     ContactRecord& rec = history_.find_or_insert(make_pair_key(r.b, n + r.a, r.panel));
     rec.law.tangential_force_n = -r.force.next.tangential_force_n;
     rec.law.max_depth_m = r.force.next.max_depth_m;
+    rec.law.plastic_overlap_m = r.force.next.plastic_overlap_m;
     rec.normal = -r.normal;
     rec.has_normal = true;
     PanelLoads& p = hulls_[r.a].panel_loads()[r.panel];

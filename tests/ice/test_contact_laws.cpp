@@ -3,6 +3,7 @@
 // hysteretic restitution, and the stable step.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -147,6 +148,90 @@ TEST(ViscoelasticPlastic, SlowCrushingIsCappedAtStrengthTimesArea) {
     commit_history(h, f);
   }
   EXPECT_GT(capped, 150);  // elastic 1e8 d beats 6e5 d as soon as d > 0: slow crushing is plastic
+}
+
+// Crushed ice does not spring back: load 20 cm past the plastic limit at a constant area, then
+// unload. The force falls to zero once the overlap has receded by the elastic part cap / k_ns
+// (plus the damping term), and the work given back on unloading is the elastic energy
+// cap^2 / (2 k_ns) to within the last step's discretisation (one step of travel at the cap).
+// Before the plastic split the law returned the whole crushing work, cap x 20 cm.
+TEST(ViscoelasticPlastic, CrushedOverlapDoesNotSpringBack) {
+  ViscoelasticPlasticLaw law;
+  law.params.normal_stiffness_n_m = 1e7;
+  law.params.normal_damping_n_s_m = 0.0;
+  law.params.compressive_strength_pa = 2e6;
+  const double area = 0.5, cap = 2e6 * area, elastic = cap / 1e7;  // 10 cm elastic overlap
+  ContactHistoryState h;
+  ContactKinematics k;
+  k.area_m2 = area;
+  k.dt_s = 0.01;
+  const double step = 1e-3;  // m per evaluation
+  double d = 0.0, crushing_work = 0.0;
+  for (int i = 0; i < 300; ++i) {  // load to 30 cm
+    d += step;
+    k.depth_m = d;
+    k.relative_velocity_m_s = Vec3(-0.1, 0, 0);
+    const ContactForce f = law.evaluate(k, h);
+    EXPECT_LE(f.normal_force_n, cap * (1 + 1e-12));
+    crushing_work += f.normal_force_n * step;
+    commit_history(h, f);
+  }
+  EXPECT_NEAR(h.plastic_overlap_m, 0.3 - elastic, 1e-12);
+  double returned = 0.0, zero_at = -1.0;
+  while (d > 0.0) {
+    d -= step;
+    k.depth_m = d;
+    k.relative_velocity_m_s = Vec3(0.1, 0, 0);
+    const ContactForce f = law.evaluate(k, h);
+    returned += f.normal_force_n * step;
+    if (f.normal_force_n == 0.0 && zero_at < 0.0) zero_at = d;
+    commit_history(h, f);
+  }
+  EXPECT_NEAR(zero_at, 0.3 - elastic, step * 1.01);
+  EXPECT_NEAR(returned, cap * elastic / 2.0, cap * step);
+  EXPECT_GT(crushing_work, 2.0 * cap * 0.2 * 0.99 / 2.0);  // the crushing work is dissipated
+}
+
+// A floe driven into a rigid wall far past the plastic limit (area 0.1 m^2: cap 0.2 MN against
+// a 45 t floe at 3 m/s) rebounds with at most the elastic energy cap^2 / (2 k_ns) = 2 kJ
+// (RK4 at 1 ms; the bound has a 5 % margin for the discrete unloading), not its 203 kJ.
+TEST(ViscoelasticPlastic, DeepCrushingAgainstAWallGivesBackOnlyTheElasticEnergy) {
+  ViscoelasticPlasticLaw law;
+  law.params.normal_stiffness_n_m = 1e7;
+  law.params.normal_damping_n_s_m = 0.0;
+  law.params.compressive_strength_pa = 2e6;
+  const double m = 45000.0, cap = 2e6 * 0.1, dt = 1e-3;
+  double x = 0.0, v = 3.0;  // wall at x = 0, floe face at x, moving +x into it
+  ContactHistoryState h;
+  const auto force = [&](double xx, double vv, double tau) {
+    ContactKinematics k;
+    k.depth_m = xx;
+    k.area_m2 = 0.1;
+    k.normal = Vec3::UnitX();                   // from A (the floe) to B (the wall)
+    k.relative_velocity_m_s = Vec3(-vv, 0, 0);  // the wall relative to the floe
+    k.effective_mass_kg = m;
+    k.dt_s = tau;
+    return law.evaluate(k, h);
+  };
+  double max_depth = 0.0;
+  for (int i = 0; i < 200000 && (x > 0.0 || v > 0.0); ++i) {
+    const auto acc = [&](double xx, double vv, double tau) {
+      return force(xx, vv, tau).force_on_a_n.x() / m;
+    };
+    const double a1 = acc(x, v, 0.0);
+    const double a2 = acc(x + 0.5 * dt * v, v + 0.5 * dt * a1, 0.5 * dt);
+    const double a3 = acc(x + 0.5 * dt * (v + 0.5 * dt * a1), v + 0.5 * dt * a2, 0.5 * dt);
+    const double a4 = acc(x + dt * (v + 0.5 * dt * a2), v + dt * a3, dt);
+    const double xn = x + dt * (v + dt * (a1 + a2 + a3) / 6.0);
+    const double vn = v + dt * (a1 + 2.0 * a2 + 2.0 * a3 + a4) / 6.0;
+    x = xn;
+    v = vn;
+    commit_history(h, force(x, v, dt));
+    max_depth = std::max(max_depth, x);
+  }
+  EXPECT_NEAR(max_depth, 0.5 * m * 9.0 / cap, 0.05);  // crushed about KE / cap = 1 m deep
+  EXPECT_LT(0.5 * m * v * v, 1.05 * cap * cap / (2.0 * 1e7));
+  EXPECT_LT(v, 0.0);  // it did come off the wall
 }
 
 TEST(ViscoelasticPlastic, NeverAttractive) {
