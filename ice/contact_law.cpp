@@ -110,14 +110,14 @@ ContactForce ViscoelasticPlasticLaw::evaluate(const ContactKinematics& k,
   out.next = h;
   if (!(k.depth_m > 0.0)) return out;
   const double approach = -k.normal.dot(k.relative_velocity_m_s);
-  const double kn = params.normal_stiffness_n_m;
+  const double kn = k.stiffness_share * params.normal_stiffness_n_m;
+  const double cn = k.stiffness_share * params.normal_damping_n_s_m;
   const double cap = params.compressive_strength_pa * k.area_m2;  // |Fn| <= s_c A_c (Hopkins)
   // Fn = k_ns (d - d_p) - k_nv v_n (Hopkins; v_n the separation rate, = -approach here)
-  const double trial =
-      kn * (k.depth_m - h.plastic_overlap_m) + params.normal_damping_n_s_m * approach;
+  const double trial = kn * (k.depth_m - h.plastic_overlap_m) + cn * approach;
   // Plastic flow: the crushed part grows until the spring alone is at the cap.
   const double dp = std::max(h.plastic_overlap_m, k.depth_m - cap / kn);
-  double fn = kn * (k.depth_m - dp) + params.normal_damping_n_s_m * approach;
+  double fn = kn * (k.depth_m - dp) + cn * approach;
   fn = fn > 0.0 ? fn : 0.0;  // never attractive
   if (trial > cap || fn > cap) {
     fn = std::min(fn, cap);
@@ -125,7 +125,8 @@ ContactForce ViscoelasticPlasticLaw::evaluate(const ContactKinematics& k,
   }
   out.next.plastic_overlap_m = dp;
   out.normal_force_n = fn;
-  tangential(k, h, params.tangential_stiffness_n_m, 0.0, params.friction, fn, out);
+  tangential(k, h, k.stiffness_share * params.tangential_stiffness_n_m, 0.0, params.friction, fn,
+             out);
   out.force_on_a_n = -fn * k.normal + out.tangential_force_n;
   return out;
 }
@@ -150,9 +151,11 @@ ContactForce HertzMindlinLaw::evaluate(const ContactKinematics& k,
   // Fn = (4/3) E* sqrt(R*) d^1.5 plus damping 2 sqrt(5/6) |b| sqrt(S_n m*) v (Hertz; Tsuji 1992)
   double fn = (4.0 / 3.0) * e_star * std::sqrt(r_star) * d * std::sqrt(d) +
               c * std::sqrt(s_n * k.effective_mass_kg) * approach;
-  fn = fn > 0.0 ? fn : 0.0;
+  fn = fn > 0.0 ? k.stiffness_share * fn : 0.0;
   out.normal_force_n = fn;
-  tangential(k, h, s_t, c * std::sqrt(s_t * k.effective_mass_kg), params.friction, fn, out);
+  tangential(k, h, k.stiffness_share * s_t,
+             k.stiffness_share * c * std::sqrt(s_t * k.effective_mass_kg), params.friction, fn,
+             out);
   out.force_on_a_n = -fn * k.normal + out.tangential_force_n;
   // Rolling friction torque -mu_r Fn R w_unit (REFERENCES.md 4; EDEM rolling friction model)
   const double wn = k.relative_angular_velocity_rad_s.norm();
@@ -171,7 +174,7 @@ ContactForce HystereticLinearLaw::evaluate(const ContactKinematics& k,
     out.next.max_depth_m = 0.0;
     return out;
   }
-  const double knl = params.loading_stiffness_n_m;
+  const double knl = k.stiffness_share * params.loading_stiffness_n_m;
   const double knu = knl / (params.restitution * params.restitution);  // K_nu = K_nl / e^2
   const double d = k.depth_m;
   const double dmax = h.max_depth_m;

@@ -23,6 +23,10 @@ struct ContactKinematics {
   double effective_mass_kg = 1.0;                                   // m_A m_B / (m_A + m_B)
   double effective_radius_m = 1.0;  // R_A R_B / (R_A + R_B) (Hertz; rolling lever arm)
   double dt_s = 0.0;                // time since the committed history (the trial step length)
+  // This contact's share of the body pair's stiffness and damping (1 for floe-floe; a hull panel
+  // gets its share of the floe's hull contact area, ice/contact_pipeline.cpp). The laws scale
+  // their springs and dashpots by it; the plastic cap s_c A_c uses the contact's own area.
+  double stiffness_share = 1.0;
 };
 
 // What a pair remembers between accepted steps.

@@ -242,11 +242,22 @@ void ContactPipeline::hull_range(const FloeSoA& floes, std::size_t h, const core
     if (w.triangles.empty()) continue;
     shapes_[i].transform_into(floe_pose, w.posed_b);
     const BodyState floe_body{&floe_pose, &floe_twist, mass_kg_[i], radius_m_[i]};
+    // First the panels this floe touches, then the laws: each panel's spring gets its share of
+    // the floe's contact area, A_i / sum A, so that the floe meets one stiffness k however finely
+    // the hull is meshed (the stable step assumes one; N coplanar panels at k each would make it
+    // N k). With no area (an edge or vertex touching) the panels share equally.
+    w.panel_hits.clear();
+    double area_sum = 0.0;
     for (const std::uint32_t t : w.triangles) {
       const CommonPlaneResult cp = common_plane_triangle(
           pose.to_global(hull.vertex(t, 0)), pose.to_global(hull.vertex(t, 1)),
           pose.to_global(hull.vertex(t, 2)), static_cast<int>(t), w.posed_b);
       if (!cp.in_contact || !(cp.depth_m > 0.0)) continue;
+      w.panel_hits.push_back(cp);
+      area_sum += cp.area_m2;
+    }
+    for (const CommonPlaneResult& cp : w.panel_hits) {
+      const auto t = static_cast<std::uint32_t>(cp.panel);
       // History is stored for A = the floe (the key's low id); here A is the hull: flip.
       const ContactRecord* rec = history_.find(make_pair_key(i, hull_id, t));
       ContactHistoryState hs;
@@ -254,7 +265,9 @@ void ContactPipeline::hull_range(const FloeSoA& floes, std::size_t h, const core
         hs = rec->law;
         hs.tangential_force_n = -hs.tangential_force_n;
       }
-      const ContactKinematics kin = contact_kinematics(cp, hull_body, floe_body, dt_s);
+      ContactKinematics kin = contact_kinematics(cp, hull_body, floe_body, dt_s);
+      kin.stiffness_share =
+          area_sum > 0.0 ? cp.area_m2 / area_sum : 1.0 / static_cast<double>(w.panel_hits.size());
       PairResult res;
       res.a = static_cast<std::uint32_t>(h);
       res.b = i;

@@ -145,8 +145,9 @@ class ContactPipeline {
     core::PosedPolyhedron posed_a, posed_b;
     std::vector<std::uint32_t> triangles, stamp;
     std::uint32_t stamp_value = 0;
-    std::vector<PairResult> pair_results;  // this worker's floe-floe contacts, pair order
-    std::vector<PairResult> hull_results;  // this worker's hull contacts, floe order
+    std::vector<PairResult> pair_results;       // this worker's floe-floe contacts, pair order
+    std::vector<PairResult> hull_results;       // this worker's hull contacts, floe order
+    std::vector<CommonPlaneResult> panel_hits;  // one floe's touching hull panels
   };
 
   void run(const FloeSoA& floes, std::span<const core::Pose> hull_poses,

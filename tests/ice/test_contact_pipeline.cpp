@@ -142,6 +142,53 @@ TEST(ContactPipeline, TangentialHistoryIsCommittedAndWarmStartsTheSpring) {
   }
 }
 
+// A flat square of hull, 40 m x 40 m, meshed as n x n squares of two triangles each.
+core::TriangleMesh flat_hull(int n) {
+  std::vector<Vec3> v;
+  std::vector<core::TriangleMesh::Triangle> t;
+  const double h = 40.0 / n;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) v.emplace_back(-20.0 + h * i, -20.0 + h * j, 0.0);
+  const auto id = [n](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      t.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      t.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return core::TriangleMesh(std::move(v), std::move(t));
+}
+
+// The force on a floe pressed into a flat hull does not depend on how the hull is meshed: each
+// touching panel's spring and dashpot get its share A_i / sum A of the floe's contact area, so a
+// box floe 1 mm into the plane meets k_ns d (+ damping) whether it touches 2 triangles or 30
+// (to 1e-9: only the area sums' rounding differs). Without the share the force was 2x, 6x and
+// 10x k_ns d on the 1 x 1, 4 x 4 and 20 x 20 meshes, and the stable step did not know it.
+TEST(ContactPipeline, HullForceDoesNotDependOnTheMeshing) {
+  ice::ViscoelasticPlasticParams vp;
+  vp.normal_damping_n_s_m = 1e4;
+  vp.compressive_strength_pa = 1e9;  // elastic here
+  ice::ContactSettings s;
+  s.ice_hull = ice::ViscoelasticPlasticLaw{vp};
+  const double d = 1e-3;
+  const core::Quat q(Eigen::AngleAxisd(0.3, Vec3::UnitZ()));
+  std::vector<double> x{0.7}, y{-0.4}, z{0.25 - d}, qw{q.w()}, qz{q.z()}, zero{0}, vz{-0.02};
+  const ice::FloeSoA f{x, y, z, qw, zero, zero, qz, zero, zero, vz, zero, zero, zero};
+  const std::vector<core::Pose> hp(1);
+  const std::vector<core::Twist> ht(1);
+  const double expected = vp.normal_stiffness_n_m * d + vp.normal_damping_n_s_m * 0.02;
+  for (const int n : {1, 4, 20}) {
+    ice::ContactPipeline p({testing::box_shape(3, 2, 0.5)}, {1800},
+                           {core::Mat3::Identity() * 600.0}, s);
+    p.add_hull(flat_hull(n));
+    ice::ContactOutput o;
+    p.evaluate(f, hp, ht, 1e-3, o);
+    EXPECT_NEAR(o.fz[0], expected, 1e-9 * expected) << n << " x " << n << " squares";
+    if (n == 20) {
+      EXPECT_GT(o.floe_hull_contacts, 8u);  // the floe does span many panels
+    }
+  }
+}
+
 TEST(ContactPipeline, StableStepFollowsTheLightestFloeAndTheHull) {
   const Field f = random_field(3, 5);
   ice::ContactSettings s;
