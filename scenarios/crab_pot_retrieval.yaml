@@ -88,7 +88,10 @@ blocks:
       # relative to the ship the ice moves aft at (U + 0.22) m/s and to port at 0.12 m/s, so a
       # floe 600 m ahead enters the band 58 m further to port at U = 1 m/s.
       - {name: approach, x: [31.5, 1000.0], y: [-80.0, 0.0]}
-    stop_when_empty: {regions: [approach, starboard], after: 20}  # s: stop once the ice has passed
+    # Stop once no ice is left to come: 45 s after the approach region empties the last floes have
+    # passed the 63 m starboard band (about 37 s at U + 0.22 m/s). The starboard band itself is
+    # not waited for: a floe caught on the bow or pinned to the side can ride with the ship.
+    stop_when_empty: {regions: [approach], after: 45}
   - type: cable
     name: gear
     # The pot string (REFERENCES.md sec. 5): 10 m rope segments with a heavier, shorter 2 m section

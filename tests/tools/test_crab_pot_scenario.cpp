@@ -93,5 +93,23 @@ TEST(CrabPotScenario, SweepListsTheStudysSeventyTwoCases) {
   std::filesystem::remove_all(dir);
 }
 
+// The step-halving ensemble (tools/bench_step_halving.sh): 2 steps x 6 realisations, and the
+// overrides of its cases are valid for the scenario.
+TEST(CrabPotScenario, StepHalvingSweepListsTwoStepsOverSixRealisations) {
+  const auto dir = scratch_dir("crab-step-halving");
+  const auto r = run_icesim("sweep " + example("crab_pot_step_halving.yaml") + " --list", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::size_t lines = 0;
+  for (char c : r.out) lines += c == '\n';
+  EXPECT_EQ(lines, 12u);
+  EXPECT_NE(r.out.find("dt5ms_r6 step=0.005 realisation=6"), std::string::npos) << r.out;
+  const auto c = run_icesim("check " + example("crab_pot_retrieval.yaml") +
+                                " --set simulation.integrator.step=0.005 --set simulation.seed=6"
+                                " --set environment.waves.seed=6",
+                            dir);
+  EXPECT_EQ(c.status, 0) << c.err;
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace icesim
