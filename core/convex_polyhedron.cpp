@@ -68,6 +68,9 @@ ConvexPolyhedron ConvexPolyhedron::from_prism(const std::vector<Eigen::Vector2d>
     }
   }
   p.finish();
+  p.prism_sides_ = n;
+  p.prism_z_bottom_m_ = z_bottom_m;
+  p.prism_z_top_m_ = z_top_m;
   return p;
 }
 
@@ -215,6 +218,9 @@ void ConvexPolyhedron::transform_into(const Pose& pose, PosedPolyhedron& out) co
   for (int e = 0; e < out.num_edge_dirs; ++e) out.edge_dir[e] = r * edge_dirs_[e];
   out.centre = r * centre_ + t;
   out.radius_m = radius_m_;
+  out.ring_vertices = prism_sides_ > 0 ? prism_sides_ : out.num_vertices;
+  out.extrude =
+      prism_sides_ > 0 ? Vec3(r.col(2) * (prism_z_top_m_ - prism_z_bottom_m_)) : Vec3::Zero();
 }
 
 }  // namespace icesim::core

@@ -40,6 +40,11 @@ class ConvexPolyhedron {
   const std::vector<Vec3>& edge_directions() const { return edge_dirs_; }  // unit, distinct
   const Vec3& centre() const { return centre_; }          // mean of the vertices (inside the body)
   double bounding_radius_m() const { return radius_m_; }  // about centre()
+  // Made by from_prism: vertices 0..n-1 are the bottom ring at z_bottom, n..2n-1 the top ring
+  // directly above at z_top. 0 for a general polyhedron.
+  int prism_sides() const { return prism_sides_; }
+  double prism_z_bottom_m() const { return prism_z_bottom_m_; }
+  double prism_z_top_m() const { return prism_z_top_m_; }
 
   // Writes the vertices, face normals, edge directions and centre in the global frame.
   void transform_into(const Pose& pose, PosedPolyhedron& out) const;
@@ -55,6 +60,8 @@ class ConvexPolyhedron {
   std::vector<Vec3> edge_dirs_;
   Vec3 centre_ = Vec3::Zero();
   double radius_m_ = 0.0;
+  int prism_sides_ = 0;
+  double prism_z_bottom_m_ = 0.0, prism_z_top_m_ = 0.0;
 };
 
 // Global-frame copy: vertex coordinates as structure of arrays for the support-function loops.
@@ -71,6 +78,11 @@ struct PosedPolyhedron {
   std::array<Vec3, kMaxPolyEdgeDirections> edge_dir;
   Vec3 centre = Vec3::Zero();
   double radius_m = 0.0;
+  // A prism (shape->prism_sides() > 0): the top ring is the bottom ring moved by `extrude`
+  // (R (0, 0, z_top - z_bottom)), so a support value over all vertices is the bottom ring's plus
+  // max(0, n . extrude): half the work. Equal to the all-vertex loop up to round-off.
+  int ring_vertices = 0;  // bottom-ring vertices searched by max_dot/min_dot (all if not a prism)
+  Vec3 extrude = Vec3::Zero();
 
   Vec3 vertex(int i) const { return Vec3(x[i], y[i], z[i]); }
   // max over vertices of n . v (the support value) and min of the same. Two interleaved
@@ -79,33 +91,37 @@ struct PosedPolyhedron {
     const double nx = n.x(), ny = n.y(), nz = n.z();
     double m0 = -1e300, m1 = -1e300;
     int i = 0;
-    for (; i + 1 < num_vertices; i += 2) {
+    const int num = ring_vertices;
+    for (; i + 1 < num; i += 2) {
       const double s0 = nx * x[i] + ny * y[i] + nz * z[i];
       const double s1 = nx * x[i + 1] + ny * y[i + 1] + nz * z[i + 1];
       m0 = s0 > m0 ? s0 : m0;
       m1 = s1 > m1 ? s1 : m1;
     }
-    if (i < num_vertices) {
+    if (i < num) {
       const double s0 = nx * x[i] + ny * y[i] + nz * z[i];
       m0 = s0 > m0 ? s0 : m0;
     }
-    return m0 > m1 ? m0 : m1;
+    const double e = nx * extrude.x() + ny * extrude.y() + nz * extrude.z();
+    return (m0 > m1 ? m0 : m1) + (e > 0.0 ? e : 0.0);
   }
   double min_dot(const Vec3& n) const {
     const double nx = n.x(), ny = n.y(), nz = n.z();
     double m0 = 1e300, m1 = 1e300;
     int i = 0;
-    for (; i + 1 < num_vertices; i += 2) {
+    const int num = ring_vertices;
+    for (; i + 1 < num; i += 2) {
       const double s0 = nx * x[i] + ny * y[i] + nz * z[i];
       const double s1 = nx * x[i + 1] + ny * y[i + 1] + nz * z[i + 1];
       m0 = s0 < m0 ? s0 : m0;
       m1 = s1 < m1 ? s1 : m1;
     }
-    if (i < num_vertices) {
+    if (i < num) {
       const double s0 = nx * x[i] + ny * y[i] + nz * z[i];
       m0 = s0 < m0 ? s0 : m0;
     }
-    return m0 < m1 ? m0 : m1;
+    const double e = nx * extrude.x() + ny * extrude.y() + nz * extrude.z();
+    return (m0 < m1 ? m0 : m1) + (e < 0.0 ? e : 0.0);
   }
 };
 

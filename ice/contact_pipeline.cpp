@@ -155,8 +155,16 @@ double ContactPipeline::gap_along(const FloeSoA& floes, std::size_t i, std::size
   const auto support = [&](std::size_t k, const Vec3& d) {
     const core::Quat q = floes.pose(k).orientation;  // normalised, as the posing uses it
     const Vec3 db = q.conjugate() * d;
+    const core::ConvexPolyhedron& shape = shapes_[k];
+    const std::vector<Vec3>& v = shape.vertices();
     double m = -1e300;
-    for (const Vec3& v : shapes_[k].vertices()) m = std::max(m, v.dot(db));
+    if (const int ring = shape.prism_sides(); ring > 0) {
+      // A prism: the bottom ring's horizontal support plus the better of the two z levels.
+      for (int i = 0; i < ring; ++i) m = std::max(m, v[i].x() * db.x() + v[i].y() * db.y());
+      m += std::max(shape.prism_z_bottom_m() * db.z(), shape.prism_z_top_m() * db.z());
+    } else {
+      for (const Vec3& p : v) m = std::max(m, p.dot(db));
+    }
     return Vec3(floes.x[k], floes.y[k], floes.z[k]).dot(d) + m;
   };
   return -support(j, -n) - support(i, n);  // min_B n.b - max_A n.a
