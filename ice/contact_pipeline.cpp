@@ -183,6 +183,12 @@ void ContactPipeline::narrow_range(const FloeSoA& floes, double dt_s, std::size_
   auto prev = begin < end
                   ? std::lower_bound(axes_prev_.begin(), axes_prev_.end(), pairs_[begin], before)
                   : axes_prev_.end();
+  const auto hist_before = [](const FloePairHistory& h, const CandidatePair& p) {
+    return h.i < p.i || (h.i == p.i && h.j < p.j);
+  };
+  auto hist = begin < end ? std::lower_bound(floe_history_.begin(), floe_history_.end(),
+                                             pairs_[begin], hist_before)
+                          : floe_history_.end();
   for (std::size_t k = begin; k < end; ++k) {
     const CandidatePair& p = pairs_[k];
     SeparatingAxis& next = axes_next_[k];
@@ -202,8 +208,10 @@ void ContactPipeline::narrow_range(const FloeSoA& floes, double dt_s, std::size_
     }
     pose_b = floes.pose(p.j);
     shapes_[p.j].transform_into(pose_b, w.posed_b);
-    const ContactRecord* rec = history_.find(make_pair_key(p.i, p.j));  // low = i: sign +1
-    const Vec3* warm = rec != nullptr && rec->has_normal ? &rec->normal : nullptr;
+    while (hist != floe_history_.end() && hist_before(*hist, p)) ++hist;
+    const FloePairHistory* rec =
+        hist != floe_history_.end() && hist->i == p.i && hist->j == p.j ? &*hist : nullptr;
+    const Vec3* warm = rec != nullptr ? &rec->normal : nullptr;
     const CommonPlaneResult cp = common_plane(w.posed_a, w.posed_b, warm);
     if (!cp.in_contact || !(cp.depth_m > 0.0)) {
       if (cp.depth_m < 0.0) {  // a separating axis: test it first next time
@@ -396,12 +404,17 @@ void ContactPipeline::commit(const FloeSoA& floes, std::span<const core::Pose> h
                              ContactOutput* out) {
   run(floes, hull_poses, hull_twists, step_s, committed_);
   history_.begin_step();
+  // Floe pairs: results_ is in (i, j) order, so the new list comes out sorted; pairs that did
+  // not touch are simply not carried over.
+  floe_history_next_.clear();
   for (const PairResult& r : results_) {
-    ContactRecord& rec = history_.find_or_insert(make_pair_key(r.a, r.b));  // a < b: low = a
+    FloePairHistory& rec = floe_history_next_.emplace_back();
+    rec.i = r.a;  // a < b: A = the low id
+    rec.j = r.b;
     commit_history(rec.law, r.force);
     rec.normal = r.normal;
-    rec.has_normal = true;
   }
+  floe_history_.swap(floe_history_next_);
   const auto n = static_cast<std::uint32_t>(shapes_.size());
   for (const PairResult& r : hull_results_) {
     // Stored for A = the floe (low id): the hull's vectors flip.

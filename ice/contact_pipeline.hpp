@@ -104,7 +104,10 @@ class ContactPipeline {
     return hulls_[hull].panel_loads();
   }
   const HullContactModel& hull(std::size_t h) const { return hulls_[h]; }
-  const ContactHistory& history() const { return history_; }
+  // Committed pairs: floe-floe pairs (kept in (i, j) order beside the pair list) plus hull panels
+  // (hash table).
+  std::size_t history_size() const { return floe_history_.size() + history_.size(); }
+  const ContactHistory& hull_history() const { return history_; }
 
   // Largest stable explicit step (s) from the stiffest law and the lightest floe (against an equal
   // floe for ice-ice, against the immovable hull for ice-hull), times the safety factor; `reason`
@@ -141,6 +144,14 @@ class ContactPipeline {
   // Gap along the global axis n between floes i and j (> 0: proven apart) from the body-frame
   // vertices and the poses: no posing of the full polyhedra.
   double gap_along(const FloeSoA& floes, std::size_t i, std::size_t j, const core::Vec3& n) const;
+  // Committed history of a floe-floe pair in contact at the last commit (A = floe i < j), kept in
+  // (i, j) order: the candidate pairs come sorted the same way, so a merge join finds it (no
+  // hashing, no stale sweep: commit rewrites the list from the contacts in pair order).
+  struct FloePairHistory {
+    std::uint32_t i = 0, j = 0;
+    ContactHistoryState law;
+    core::Vec3 normal = core::Vec3::Zero();  // last common-plane normal, i -> j (warm start)
+  };
   struct Worker {
     core::PosedPolyhedron posed_a, posed_b;
     std::vector<std::uint32_t> triangles, stamp;
@@ -165,7 +176,8 @@ class ContactPipeline {
   std::vector<double> radius_m_;  // bounding radius about the centre of mass
   ContactSettings settings_;
   std::vector<HullContactModel> hulls_;
-  ContactHistory history_;
+  ContactHistory history_;                                         // hull pairs
+  std::vector<FloePairHistory> floe_history_, floe_history_next_;  // floe pairs, (i, j) order
   DefaultBroadphase broadphase_;
   std::vector<double> sx_, sy_, sz_, sr_;  // sphere SoA
   std::vector<CandidatePair> pairs_;

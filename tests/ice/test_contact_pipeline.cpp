@@ -86,7 +86,7 @@ TEST(ContactPipeline, ResultsDoNotDependOnTheThreadCount) {
     ASSERT_EQ(o1.tz[i], o3.tz[i]) << i;
   }
   EXPECT_EQ(o1.hull_wrench[0].force, o3.hull_wrench[0].force);
-  EXPECT_EQ(p1.history().size(), p3.history().size());
+  EXPECT_EQ(p1.history_size(), p3.history_size());
 }
 
 TEST(ContactPipeline, EvaluateLeavesHistoryAloneAndCommitTracksPairs) {
@@ -94,12 +94,12 @@ TEST(ContactPipeline, EvaluateLeavesHistoryAloneAndCommitTracksPairs) {
   ice::ContactPipeline p(f.shapes, f.mass, f.inertia, default_settings());
   ice::ContactOutput a, b;
   p.evaluate(f.soa(), {}, {}, 0.0, a);
-  EXPECT_EQ(p.history().size(), 0u);
+  EXPECT_EQ(p.history_size(), 0u);
   p.evaluate(f.soa(), {}, {}, 1e-3, b);
-  EXPECT_EQ(p.history().size(), 0u);
+  EXPECT_EQ(p.history_size(), 0u);
   ASSERT_GT(a.floe_floe_contacts, 5u);
   p.commit(f.soa(), {}, {}, 1e-3);
-  EXPECT_EQ(p.history().size(), a.floe_floe_contacts);
+  EXPECT_EQ(p.history_size(), a.floe_floe_contacts);
   // Repeated trial evaluations give identical answers (the history did not move).
   p.evaluate(f.soa(), {}, {}, 5e-4, a);
   p.evaluate(f.soa(), {}, {}, 5e-4, b);
@@ -108,7 +108,7 @@ TEST(ContactPipeline, EvaluateLeavesHistoryAloneAndCommitTracksPairs) {
   Field apart = f;
   for (std::size_t i = 0; i < apart.x.size(); ++i) apart.x[i] = 100.0 * static_cast<double>(i);
   p.commit(apart.soa(), {}, {}, 1e-3);
-  EXPECT_EQ(p.history().size(), 0u);
+  EXPECT_EQ(p.history_size(), 0u);
   EXPECT_EQ(p.committed_output().floe_floe_contacts, 0u);
 }
 
