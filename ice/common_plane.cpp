@@ -60,15 +60,28 @@ int plane_section(const PosedPolyhedron& p, const double* sv, double h, const Ve
                   const Vec3& w, P2* hull) {
   std::array<P2, core::kMaxPolyEdges> pts;
   int m = 0;
-  for (const auto& e : p.shape->edges()) {
-    const double s0 = sv[e[0]] - h, s1 = sv[e[1]] - h;
+  // Edge (e0, e1) with e0 < e1, as the shape stores it (same endpoints, same rounding).
+  const auto cut = [&](int e0, int e1) {
+    const double s0 = sv[e0] - h, s1 = sv[e1] - h;
     if ((s0 > 0.0) != (s1 > 0.0)) {
       const double t = s0 / (s0 - s1);
-      const double x = p.x[e[0]] + t * (p.x[e[1]] - p.x[e[0]]);
-      const double y = p.y[e[0]] + t * (p.y[e[1]] - p.y[e[0]]);
-      const double z = p.z[e[0]] + t * (p.z[e[1]] - p.z[e[0]]);
+      const double x = p.x[e0] + t * (p.x[e1] - p.x[e0]);
+      const double y = p.y[e0] + t * (p.y[e1] - p.y[e0]);
+      const double z = p.z[e0] + t * (p.z[e1] - p.z[e0]);
       pts[m++] = P2{u.x() * x + u.y() * y + u.z() * z, w.x() * x + w.y() * y + w.z() * z};
     }
+  };
+  if (const int n = p.shape->prism_sides(); n > 0) {
+    // A prism's edges by index (bottom ring k, top ring n + k): no edge-list indirection. The
+    // hull below does not depend on the order in which the crossings are found.
+    for (int k = 0; k < n; ++k) {
+      const int lo = k + 1 < n ? k : 0, hi = k + 1 < n ? k + 1 : n - 1;
+      cut(lo, hi);
+      cut(n + lo, n + hi);
+      cut(k, n + k);
+    }
+  } else {
+    for (const auto& e : p.shape->edges()) cut(e[0], e[1]);
   }
   return convex_hull_2d(pts.data(), m, hull);
 }
@@ -80,19 +93,23 @@ int clip_convex(const P2* a, int na, const P2* b, int nb, P2* out) {
   P2* nxt = buf2.data();
   int nc = na;
   for (int i = 0; i < na; ++i) cur[i] = a[i];
+  // Wrap-around indices by comparison, not %: the integer division was a visible share of the
+  // narrowphase. Each vertex's side value is computed once and carried to the next edge.
   for (int e = 0; e < nb && nc > 0; ++e) {
     const P2& p0 = b[e];
-    const P2& p1 = b[(e + 1) % nb];
+    const P2& p1 = b[e + 1 < nb ? e + 1 : 0];
     int nn = 0;
+    double sc = cross2(p0, p1, cur[0]);
     for (int i = 0; i < nc; ++i) {
       const P2& c = cur[i];
-      const P2& d = cur[(i + 1) % nc];
-      const double sc = cross2(p0, p1, c), sd = cross2(p0, p1, d);
+      const P2& d = cur[i + 1 < nc ? i + 1 : 0];
+      const double sd = cross2(p0, p1, d);
       if (sc >= 0.0) nxt[nn++] = c;
       if ((sc >= 0.0) != (sd >= 0.0)) {
         const double t = sc / (sc - sd);
         nxt[nn++] = P2{c.u + t * (d.u - c.u), c.w + t * (d.w - c.w)};
       }
+      sc = sd;
     }
     std::swap(cur, nxt);
     nc = nn;
@@ -106,7 +123,7 @@ double polygon_area_centroid(const P2* p, int n, P2& centroid) {
   double a2 = 0.0, cu = 0.0, cw = 0.0;
   for (int i = 0; i < n; ++i) {
     const P2& p0 = p[i];
-    const P2& p1 = p[(i + 1) % n];
+    const P2& p1 = p[i + 1 < n ? i + 1 : 0];
     const double c = p0.u * p1.w - p1.u * p0.w;
     a2 += c;
     cu += (p0.u + p1.u) * c;
@@ -303,7 +320,7 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
       } else if (n.dot(ab) < 0.0) {
         n = -n;  // orient from A to B by the centre-to-centre vector (Gottschalk et al. 1996)
       }
-      n /= std::sqrt(len2);
+      n *= 1.0 / std::sqrt(len2);  // one division instead of three
       if (s.consider(n)) return separated(s, r);
     }
   }
