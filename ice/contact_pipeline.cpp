@@ -176,6 +176,22 @@ void ContactPipeline::narrow_range(const FloeSoA& floes, double dt_s, std::size_
   core::Pose pose_a, pose_b;
   core::Twist twist_a, twist_b;
   w.pair_results.clear();
+  if (w.pose_cache.empty()) {
+    w.pose_cache.resize(Worker::kPoseSlots);
+    w.pose_id.assign(Worker::kPoseSlots, 0);
+    w.pose_run.assign(Worker::kPoseSlots, 0);
+  }
+  ++w.run;  // the states changed since the last run: every cached pose is stale
+  const auto posed = [&](std::uint32_t id, const core::Pose& pose) -> const core::PosedPolyhedron& {
+    const std::uint32_t slot = id % Worker::kPoseSlots;
+    if (w.pose_run[slot] != w.run || w.pose_id[slot] != id) {
+      shapes_[id].transform_into(pose, w.pose_cache[slot]);
+      w.pose_run[slot] = w.run;
+      w.pose_id[slot] = id;
+    }
+    return w.pose_cache[slot];
+  };
+  const core::PosedPolyhedron* posed_a = nullptr;
   // Cursor into the last run's (i, j)-sorted axes: a merge join, no hashing.
   const auto before = [](const SeparatingAxis& s, const CandidatePair& p) {
     return s.i < p.i || (s.i == p.i && s.j < p.j);
@@ -204,15 +220,20 @@ void ContactPipeline::narrow_range(const FloeSoA& floes, double dt_s, std::size_
       posed_i = p.i;
       pose_a = floes.pose(p.i);
       twist_a = floes.twist(p.i);
-      shapes_[p.i].transform_into(pose_a, w.posed_a);
+      posed_a = &posed(p.i, pose_a);
     }
     pose_b = floes.pose(p.j);
-    shapes_[p.j].transform_into(pose_b, w.posed_b);
+    const core::PosedPolyhedron* posed_b = &w.posed_b;
+    if (p.j % Worker::kPoseSlots != p.i % Worker::kPoseSlots) {
+      posed_b = &posed(p.j, pose_b);
+    } else {  // would evict A
+      shapes_[p.j].transform_into(pose_b, w.posed_b);
+    }
     while (hist != floe_history_.end() && hist_before(*hist, p)) ++hist;
     const FloePairHistory* rec =
         hist != floe_history_.end() && hist->i == p.i && hist->j == p.j ? &*hist : nullptr;
     const Vec3* warm = rec != nullptr ? &rec->normal : nullptr;
-    const CommonPlaneResult cp = common_plane(w.posed_a, w.posed_b, warm);
+    const CommonPlaneResult cp = common_plane(*posed_a, *posed_b, warm);
     if (!cp.in_contact || !(cp.depth_m > 0.0)) {
       if (cp.depth_m < 0.0) {  // a separating axis: test it first next time
         next.separated = true;

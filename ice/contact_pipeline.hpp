@@ -154,6 +154,15 @@ class ContactPipeline {
   };
   struct Worker {
     core::PosedPolyhedron posed_a, posed_b;
+    // Direct-mapped cache of posed floes (slot = id mod kPoseSlots), valid for one run: pairs come
+    // sorted by i and the floes are Morton-ordered, so the partners j of nearby i recur and most
+    // floes are posed once per run instead of once per pair. Posing is deterministic, so a cached
+    // copy is bit-identical to a fresh one.
+    static constexpr std::uint32_t kPoseSlots = 64;
+    std::vector<core::PosedPolyhedron> pose_cache;
+    std::vector<std::uint32_t> pose_id;
+    std::vector<std::uint64_t> pose_run;
+    std::uint64_t run = 0;
     std::vector<std::uint32_t> triangles, stamp;
     std::uint32_t stamp_value = 0;
     std::vector<PairResult> pair_results;  // this worker's floe-floe contacts, pair order
