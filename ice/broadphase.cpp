@@ -64,17 +64,35 @@ void UniformGridBroadphase::find_pairs(const SphereSet& s, std::vector<Candidate
   scratch_.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
     items_[scratch_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  // Sphere data copied in cell order, so each neighbour row below is one contiguous run.
+  cx_.resize(n);
+  cy_.resize(n);
+  cz_.resize(n);
+  cr_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t j = items_[k];
+    cx_[k] = s.x[j];
+    cy_[k] = s.y[j];
+    cz_[k] = s.z[j];
+    cr_[k] = s.radius_m[j];
+  }
   // For each body, partners j > i from the 3 x 3 block of cells, sorted so output is (i, j) order.
+  // Cells are row-major, so the three cells of a row are one contiguous range of items_.
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t c = cell_of_[i];
     const std::size_t ix = c % cx, iy = c / cx;
     const std::size_t first = out.size();
+    const double xi = s.x[i], yi = s.y[i], zi = s.z[i], ri = s.radius_m[i];
+    const std::size_t jx0 = ix > 0 ? ix - 1 : 0, jx1 = std::min(cx - 1, ix + 1);
     for (std::size_t jy = iy > 0 ? iy - 1 : 0; jy <= std::min(cy - 1, iy + 1); ++jy) {
-      for (std::size_t jx = ix > 0 ? ix - 1 : 0; jx <= std::min(cx - 1, ix + 1); ++jx) {
-        const std::size_t cc = jy * cx + jx;
-        for (std::uint32_t k = cell_start_[cc]; k < cell_start_[cc + 1]; ++k) {
+      const std::uint32_t k0 = cell_start_[jy * cx + jx0], k1 = cell_start_[jy * cx + jx1 + 1];
+      for (std::uint32_t k = k0; k < k1; ++k) {
+        // The same arithmetic as overlaps(), on the cell-ordered copy.
+        const double dx = xi - cx_[k], dy = yi - cy_[k], dz = zi - cz_[k];
+        const double r = ri + cr_[k];
+        if (dx * dx + dy * dy + dz * dz <= r * r) {
           const std::uint32_t j = items_[k];
-          if (j > i && overlaps(s, i, j)) out.push_back({static_cast<std::uint32_t>(i), j});
+          if (j > i) out.push_back({static_cast<std::uint32_t>(i), j});
         }
       }
     }

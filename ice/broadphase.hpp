@@ -29,6 +29,7 @@ class UniformGridBroadphase {
 
  private:
   std::vector<std::uint32_t> cell_of_, cell_start_, items_, scratch_;
+  std::vector<double> cx_, cy_, cz_, cr_;  // sphere centres and radii in cell order
 };
 
 // Sort-and-sweep on x intervals with the previous order kept (insertion sort after the first call:
