@@ -62,6 +62,22 @@ ContactPipeline::ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes
     for (const Vec3& v : shapes_[i].vertices()) r = std::max(r, v.norm());
     radius_m_[i] = r;
   }
+  packed_shape_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const core::ConvexPolyhedron& sh = shapes_[i];
+    PackedShape& ps = packed_shape_[i];
+    ps.offset = packed_.size();
+    ps.vertices = sh.num_vertices();
+    ps.faces = sh.num_faces();
+    ps.edge_dirs = static_cast<int>(sh.edge_directions().size());
+    const auto put = [&](const Vec3& v) { packed_.insert(packed_.end(), {v.x(), v.y(), v.z()}); };
+    for (const Vec3& v : sh.vertices()) put(v);
+    for (int f = 0; f < ps.faces; ++f) {
+      put(sh.face_normals()[f]);
+      packed_.push_back(sh.face_offsets()[f]);
+    }
+    for (const Vec3& e : sh.edge_directions()) put(e);
+  }
   sx_.resize(n);
   sy_.resize(n);
   sz_.resize(n);
@@ -92,9 +108,40 @@ std::size_t ContactPipeline::add_hull(core::TriangleMesh mesh) {
   return hulls_.size() - 1;
 }
 
+void ContactPipeline::pose_packed(std::size_t i, const core::Pose& pose,
+                                  core::PosedPolyhedron& out) const {
+  // Mirrors core::ConvexPolyhedron::transform_into expression for expression (bit-identical).
+  const core::ConvexPolyhedron& shape = shapes_[i];
+  const PackedShape& ps = packed_shape_[i];
+  const double* d = packed_.data() + ps.offset;
+  const core::Mat3 r = pose.orientation.toRotationMatrix();
+  const Vec3& t = pose.position;
+  out.shape = &shape;
+  out.num_vertices = ps.vertices;
+  out.num_faces = ps.faces;
+  out.num_edge_dirs = ps.edge_dirs;
+  for (int k = 0; k < ps.vertices; ++k, d += 3) {
+    const Vec3 g = r * Vec3(d[0], d[1], d[2]) + t;
+    out.x[k] = g.x();
+    out.y[k] = g.y();
+    out.z[k] = g.z();
+  }
+  for (int f = 0; f < ps.faces; ++f, d += 4) {
+    out.face_normal[f] = r * Vec3(d[0], d[1], d[2]);
+    out.face_offset[f] = d[3] + out.face_normal[f].dot(t);  // n.(R v + t)
+  }
+  for (int e = 0; e < ps.edge_dirs; ++e, d += 3) out.edge_dir[e] = r * Vec3(d[0], d[1], d[2]);
+  out.centre = r * shape.centre() + t;
+  out.radius_m = shape.bounding_radius_m();
+  const int sides = shape.prism_sides();
+  out.ring_vertices = sides > 0 ? sides : out.num_vertices;
+  out.extrude = sides > 0 ? Vec3(r.col(2) * (shape.prism_z_top_m() - shape.prism_z_bottom_m()))
+                          : Vec3::Zero();
+}
+
 void ContactPipeline::pose_floe(const FloeSoA& floes, std::size_t i,
                                 core::PosedPolyhedron& out) const {
-  shapes_[i].transform_into(floes.pose(i), out);
+  pose_packed(i, floes.pose(i), out);
 }
 
 CommonPlaneResult ContactPipeline::probe_pair(const FloeSoA& floes, std::size_t i,
@@ -156,14 +203,15 @@ double ContactPipeline::gap_along(const FloeSoA& floes, std::size_t i, std::size
     const core::Quat q = floes.pose(k).orientation;  // normalised, as the posing uses it
     const Vec3 db = q.conjugate() * d;
     const core::ConvexPolyhedron& shape = shapes_[k];
-    const std::vector<Vec3>& v = shape.vertices();
+    const double* v = packed_.data() + packed_shape_[k].offset;  // x, y, z per vertex
     double m = -1e300;
     if (const int ring = shape.prism_sides(); ring > 0) {
       // A prism: the bottom ring's horizontal support plus the better of the two z levels.
-      for (int i = 0; i < ring; ++i) m = std::max(m, v[i].x() * db.x() + v[i].y() * db.y());
+      for (int i = 0; i < ring; ++i, v += 3) m = std::max(m, v[0] * db.x() + v[1] * db.y());
       m += std::max(shape.prism_z_bottom_m() * db.z(), shape.prism_z_top_m() * db.z());
     } else {
-      for (const Vec3& p : v) m = std::max(m, p.dot(db));
+      for (int i = 0; i < packed_shape_[k].vertices; ++i, v += 3)
+        m = std::max(m, Vec3(v[0], v[1], v[2]).dot(db));
     }
     return Vec3(floes.x[k], floes.y[k], floes.z[k]).dot(d) + m;
   };
@@ -185,7 +233,7 @@ void ContactPipeline::narrow_range(const FloeSoA& floes, double dt_s, std::size_
   const auto posed = [&](std::uint32_t id, const core::Pose& pose) -> const core::PosedPolyhedron& {
     const std::uint32_t slot = id % Worker::kPoseSlots;
     if (w.pose_run[slot] != w.run || w.pose_id[slot] != id) {
-      shapes_[id].transform_into(pose, w.pose_cache[slot]);
+      pose_packed(id, pose, w.pose_cache[slot]);
       w.pose_run[slot] = w.run;
       w.pose_id[slot] = id;
     }
@@ -227,7 +275,7 @@ void ContactPipeline::narrow_range(const FloeSoA& floes, double dt_s, std::size_
     if (p.j % Worker::kPoseSlots != p.i % Worker::kPoseSlots) {
       posed_b = &posed(p.j, pose_b);
     } else {  // would evict A
-      shapes_[p.j].transform_into(pose_b, w.posed_b);
+      pose_packed(p.j, pose_b, w.posed_b);
     }
     while (hist != floe_history_.end() && hist_before(*hist, p)) ++hist;
     const FloePairHistory* rec =
@@ -277,7 +325,7 @@ void ContactPipeline::hull_range(const FloeSoA& floes, std::size_t h, const core
     w.triangles.clear();
     hull.query(c - r, c + r, w.triangles, w.stamp, ++w.stamp_value);
     if (w.triangles.empty()) continue;
-    shapes_[i].transform_into(floe_pose, w.posed_b);
+    pose_packed(i, floe_pose, w.posed_b);
     const BodyState floe_body{&floe_pose, &floe_twist, mass_kg_[i], radius_m_[i]};
     for (const std::uint32_t t : w.triangles) {
       const CommonPlaneResult cp = common_plane_triangle(

@@ -152,6 +152,15 @@ class ContactPipeline {
     ContactHistoryState law;
     core::Vec3 normal = core::Vec3::Zero();  // last common-plane normal, i -> j (warm start)
   };
+  // The body-frame data that posing and the separating-axis test read (vertices, face normals and
+  // offsets, edge directions), packed floe after floe in one array in floe order: the floes are
+  // neighbours in memory as they are in the pair list, instead of seven heap blocks per shape.
+  struct PackedShape {
+    std::size_t offset = 0;  // into packed_
+    int vertices = 0, faces = 0, edge_dirs = 0;
+  };
+  // shapes_[i].transform_into(pose, out) from the packed copy: the same arithmetic, the same bits.
+  void pose_packed(std::size_t i, const core::Pose& pose, core::PosedPolyhedron& out) const;
   struct Worker {
     core::PosedPolyhedron posed_a, posed_b;
     // Direct-mapped cache of posed floes (slot = id mod kPoseSlots), valid for one run: pairs come
@@ -183,6 +192,8 @@ class ContactPipeline {
   std::vector<double> mass_kg_;
   std::vector<core::Mat3> inertia_;
   std::vector<double> radius_m_;  // bounding radius about the centre of mass
+  std::vector<PackedShape> packed_shape_;
+  std::vector<double> packed_;
   ContactSettings settings_;
   std::vector<HullContactModel> hulls_;
   ContactHistory history_;                                         // hull pairs

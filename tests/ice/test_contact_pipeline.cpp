@@ -89,6 +89,45 @@ TEST(ContactPipeline, ResultsDoNotDependOnTheThreadCount) {
   EXPECT_EQ(p1.history_size(), p3.history_size());
 }
 
+// The pipeline poses floes from its packed copy of the shapes: it must give the very bits that
+// ConvexPolyhedron::transform_into gives (results may not depend on where the data lives).
+TEST(ContactPipeline, PackedPosingIsBitIdenticalToTransformInto) {
+  Field f = random_field(4, 11);
+  f.shapes[3] = core::ConvexPolyhedron::from_points(
+      {Vec3(0, 0, 0), Vec3(1.2, 0, 0.1), Vec3(0, 1.1, 0), Vec3(0.2, 0.3, 0.9), Vec3(1, 1, 0.5)});
+  testing::Rng rng(4);
+  for (std::size_t i = 0; i < f.x.size(); ++i) {  // tilted and turned, off unit length
+    const core::Quat q = core::Quat(Eigen::AngleAxisd(rng.uniform(0, 6.3), Vec3::UnitZ())) *
+                         core::Quat(Eigen::AngleAxisd(rng.uniform(-0.3, 0.3), Vec3::UnitX()));
+    f.qw[i] = 1.001 * q.w();
+    f.qx[i] = 1.001 * q.x();
+    f.qy[i] = 1.001 * q.y();
+    f.qz[i] = 1.001 * q.z();
+  }
+  const ice::ContactPipeline p(f.shapes, f.mass, f.inertia, default_settings());
+  for (std::size_t i = 0; i < f.x.size(); ++i) {
+    core::PosedPolyhedron a, b;
+    p.pose_floe(f.soa(), i, a);
+    f.shapes[i].transform_into(f.soa().pose(i), b);
+    ASSERT_EQ(a.num_vertices, b.num_vertices);
+    ASSERT_EQ(a.num_faces, b.num_faces);
+    ASSERT_EQ(a.num_edge_dirs, b.num_edge_dirs);
+    ASSERT_EQ(a.ring_vertices, b.ring_vertices);
+    for (int k = 0; k < a.num_vertices; ++k) {
+      ASSERT_EQ(a.x[k], b.x[k]);
+      ASSERT_EQ(a.y[k], b.y[k]);
+      ASSERT_EQ(a.z[k], b.z[k]);
+    }
+    for (int k = 0; k < a.num_faces; ++k) {
+      ASSERT_EQ(a.face_normal[k], b.face_normal[k]);
+      ASSERT_EQ(a.face_offset[k], b.face_offset[k]);
+    }
+    for (int k = 0; k < a.num_edge_dirs; ++k) ASSERT_EQ(a.edge_dir[k], b.edge_dir[k]);
+    ASSERT_EQ(a.centre, b.centre);
+    ASSERT_EQ(a.extrude, b.extrude);
+  }
+}
+
 TEST(ContactPipeline, EvaluateLeavesHistoryAloneAndCommitTracksPairs) {
   const Field f = random_field(6, 3);
   ice::ContactPipeline p(f.shapes, f.mass, f.inertia, default_settings());
