@@ -183,6 +183,77 @@ TEST(CommonPlane, WarmStartAgreesWithColdStartAfterASmallMotion) {
   EXPECT_GT(agreed, 150);
 }
 
+// The prism fast paths (support values from the bottom ring plus the extrusion, sections cut by
+// edge index) against the general path on the same bodies built as general polyhedra
+// (from_points: no prism flag, so every vertex is searched and the edge list is walked). Level,
+// slightly tilted (1 mrad, as floes on waves) and strongly tilted (0.4 rad) pairs, cold and warm
+// starts. The fast paths hold for any orientation (the top ring is always the bottom ring moved by
+// R (0, 0, h)), so there is no tilt threshold to fall back at; the strongly tilted set checks that.
+TEST(CommonPlane, PrismFastPathsMatchTheGeneralPathAtAnyTilt) {
+  testing::Rng rng(2024);
+  int compared = 0, normal_ties = 0;
+  double worst_depth = 0.0, worst_area = 0.0, worst_point = 0.0;
+  for (const double tilt : {0.0, 1e-3, 0.4}) {
+    for (int trial = 0; trial < 120; ++trial) {
+      const ConvexPolyhedron pa = testing::random_prism(rng), pb = testing::random_prism(rng);
+      const ConvexPolyhedron ga = ConvexPolyhedron::from_points(pa.vertices());
+      const ConvexPolyhedron gb = ConvexPolyhedron::from_points(pb.vertices());
+      ASSERT_GT(pa.prism_sides(), 0);
+      ASSERT_EQ(ga.prism_sides(), 0);
+      const auto tilted = [&] {
+        const Vec3 axis(rng.uniform(-1, 1), rng.uniform(-1, 1), 0.0);
+        return core::Quat(Eigen::AngleAxisd(rng.uniform(0, 6.3), Vec3::UnitZ())) *
+               core::Quat(Eigen::AngleAxisd(tilt * rng.uniform(0.5, 1.0), axis.normalized()));
+      };
+      Pose posa, posb;
+      posa.orientation = tilted();
+      posb.orientation = tilted();
+      const double phi = rng.uniform(0, 6.3);
+      const double dist =
+          0.8 * rng.uniform(0.5, 1.0) * (pa.bounding_radius_m() + pb.bounding_radius_m());
+      posb.position = Vec3(dist * std::cos(phi), dist * std::sin(phi), rng.uniform(-0.2, 0.2));
+      PosedPolyhedron fa, fb, sa, sb;
+      pa.transform_into(posa, fa);
+      pb.transform_into(posb, fb);
+      ga.transform_into(posa, sa);
+      gb.transform_into(posb, sb);
+      ASSERT_LT(fa.ring_vertices, fa.num_vertices);
+      ASSERT_EQ(sa.ring_vertices, sa.num_vertices);
+      const CommonPlaneResult cold_fast = common_plane(fa, fb);
+      const CommonPlaneResult cold_gen = common_plane(sa, sb);
+      ASSERT_EQ(cold_fast.in_contact, cold_gen.in_contact);
+      if (!cold_fast.in_contact) continue;
+      // A warm start from a normal 0.1 rad off the cold one (a persisting contact).
+      const Vec3 warm = (cold_gen.normal + 0.1 * cold_gen.normal.unitOrthogonal()).normalized();
+      const CommonPlaneResult warm_fast = common_plane(fa, fb, &warm);
+      const CommonPlaneResult warm_gen = common_plane(sa, sb, &warm);
+      for (const auto& [f, g] : {std::pair{cold_fast, cold_gen}, std::pair{warm_fast, warm_gen}}) {
+        ASSERT_EQ(f.in_contact, g.in_contact);
+        if (!f.in_contact) continue;
+        ++compared;
+        // Round-off: support values of ~2 m coordinates summed in a different order, 1e-15 m.
+        worst_depth = std::max(worst_depth, std::abs(f.depth_m - g.depth_m));
+        if ((f.normal - g.normal).norm() > 1e-9) {
+          ++normal_ties;  // another candidate with the same gap (a tie) won by round-off
+          continue;
+        }
+        worst_area =
+            std::max(worst_area, std::abs(f.area_m2 - g.area_m2) / std::max(g.area_m2, 1e-6));
+        worst_point = std::max(worst_point, (f.point - g.point).norm());
+      }
+    }
+  }
+  std::printf("[ measured ] %d contacts: depth %.2e m, area %.2e rel, point %.2e m, ties %d\n",
+              compared, worst_depth, worst_area, worst_point, normal_ties);
+  EXPECT_GT(compared, 300);
+  EXPECT_LT(worst_depth, 1e-12);  // 1000 x the round-off of the support values
+  // The same section polygons up to round-off; a section vertex moves by round-off / sin(angle
+  // between edge and plane), so allow 1e-9 (relative area) and 1e-9 m (point).
+  EXPECT_LT(worst_area, 1e-9);
+  EXPECT_LT(worst_point, 1e-9);
+  EXPECT_LE(normal_ties, 3);
+}
+
 std::vector<Eigen::Vector2d> square(double half) {
   return {{-half, -half}, {half, -half}, {half, half}, {-half, half}};
 }
