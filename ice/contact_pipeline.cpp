@@ -62,6 +62,22 @@ ContactPipeline::ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes
     for (const Vec3& v : shapes_[i].vertices()) r = std::max(r, v.norm());
     radius_m_[i] = r;
   }
+  packed_shape_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const core::ConvexPolyhedron& sh = shapes_[i];
+    PackedShape& ps = packed_shape_[i];
+    ps.offset = packed_.size();
+    ps.vertices = sh.num_vertices();
+    ps.faces = sh.num_faces();
+    ps.edge_dirs = static_cast<int>(sh.edge_directions().size());
+    const auto put = [&](const Vec3& v) { packed_.insert(packed_.end(), {v.x(), v.y(), v.z()}); };
+    for (const Vec3& v : sh.vertices()) put(v);
+    for (int f = 0; f < ps.faces; ++f) {
+      put(sh.face_normals()[f]);
+      packed_.push_back(sh.face_offsets()[f]);
+    }
+    for (const Vec3& e : sh.edge_directions()) put(e);
+  }
   sx_.resize(n);
   sy_.resize(n);
   sz_.resize(n);
@@ -92,9 +108,40 @@ std::size_t ContactPipeline::add_hull(core::TriangleMesh mesh) {
   return hulls_.size() - 1;
 }
 
+void ContactPipeline::pose_packed(std::size_t i, const core::Pose& pose,
+                                  core::PosedPolyhedron& out) const {
+  // Mirrors core::ConvexPolyhedron::transform_into expression for expression (bit-identical).
+  const core::ConvexPolyhedron& shape = shapes_[i];
+  const PackedShape& ps = packed_shape_[i];
+  const double* d = packed_.data() + ps.offset;
+  const core::Mat3 r = pose.orientation.toRotationMatrix();
+  const Vec3& t = pose.position;
+  out.shape = &shape;
+  out.num_vertices = ps.vertices;
+  out.num_faces = ps.faces;
+  out.num_edge_dirs = ps.edge_dirs;
+  for (int k = 0; k < ps.vertices; ++k, d += 3) {
+    const Vec3 g = r * Vec3(d[0], d[1], d[2]) + t;
+    out.x[k] = g.x();
+    out.y[k] = g.y();
+    out.z[k] = g.z();
+  }
+  for (int f = 0; f < ps.faces; ++f, d += 4) {
+    out.face_normal[f] = r * Vec3(d[0], d[1], d[2]);
+    out.face_offset[f] = d[3] + out.face_normal[f].dot(t);  // n.(R v + t)
+  }
+  for (int e = 0; e < ps.edge_dirs; ++e, d += 3) out.edge_dir[e] = r * Vec3(d[0], d[1], d[2]);
+  out.centre = r * shape.centre() + t;
+  out.radius_m = shape.bounding_radius_m();
+  const int sides = shape.prism_sides();
+  out.ring_vertices = sides > 0 ? sides : out.num_vertices;
+  out.extrude = sides > 0 ? Vec3(r.col(2) * (shape.prism_z_top_m() - shape.prism_z_bottom_m()))
+                          : Vec3::Zero();
+}
+
 void ContactPipeline::pose_floe(const FloeSoA& floes, std::size_t i,
                                 core::PosedPolyhedron& out) const {
-  shapes_[i].transform_into(floes.pose(i), out);
+  pose_packed(i, floes.pose(i), out);
 }
 
 CommonPlaneResult ContactPipeline::probe_pair(const FloeSoA& floes, std::size_t i,
@@ -155,8 +202,17 @@ double ContactPipeline::gap_along(const FloeSoA& floes, std::size_t i, std::size
   const auto support = [&](std::size_t k, const Vec3& d) {
     const core::Quat q = floes.pose(k).orientation;  // normalised, as the posing uses it
     const Vec3 db = q.conjugate() * d;
+    const core::ConvexPolyhedron& shape = shapes_[k];
+    const double* v = packed_.data() + packed_shape_[k].offset;  // x, y, z per vertex
     double m = -1e300;
-    for (const Vec3& v : shapes_[k].vertices()) m = std::max(m, v.dot(db));
+    if (const int ring = shape.prism_sides(); ring > 0) {
+      // A prism: the bottom ring's horizontal support plus the better of the two z levels.
+      for (int i = 0; i < ring; ++i, v += 3) m = std::max(m, v[0] * db.x() + v[1] * db.y());
+      m += std::max(shape.prism_z_bottom_m() * db.z(), shape.prism_z_top_m() * db.z());
+    } else {
+      for (int i = 0; i < packed_shape_[k].vertices; ++i, v += 3)
+        m = std::max(m, Vec3(v[0], v[1], v[2]).dot(db));
+    }
     return Vec3(floes.x[k], floes.y[k], floes.z[k]).dot(d) + m;
   };
   return -support(j, -n) - support(i, n);  // min_B n.b - max_A n.a
@@ -168,6 +224,22 @@ void ContactPipeline::narrow_range(const FloeSoA& floes, double dt_s, std::size_
   core::Pose pose_a, pose_b;
   core::Twist twist_a, twist_b;
   w.pair_results.clear();
+  if (w.pose_cache.empty()) {
+    w.pose_cache.resize(Worker::kPoseSlots);
+    w.pose_id.assign(Worker::kPoseSlots, 0);
+    w.pose_run.assign(Worker::kPoseSlots, 0);
+  }
+  ++w.run;  // the states changed since the last run: every cached pose is stale
+  const auto posed = [&](std::uint32_t id, const core::Pose& pose) -> const core::PosedPolyhedron& {
+    const std::uint32_t slot = id % Worker::kPoseSlots;
+    if (w.pose_run[slot] != w.run || w.pose_id[slot] != id) {
+      pose_packed(id, pose, w.pose_cache[slot]);
+      w.pose_run[slot] = w.run;
+      w.pose_id[slot] = id;
+    }
+    return w.pose_cache[slot];
+  };
+  const core::PosedPolyhedron* posed_a = nullptr;
   // Cursor into the last run's (i, j)-sorted axes: a merge join, no hashing.
   const auto before = [](const SeparatingAxis& s, const CandidatePair& p) {
     return s.i < p.i || (s.i == p.i && s.j < p.j);
@@ -175,6 +247,12 @@ void ContactPipeline::narrow_range(const FloeSoA& floes, double dt_s, std::size_
   auto prev = begin < end
                   ? std::lower_bound(axes_prev_.begin(), axes_prev_.end(), pairs_[begin], before)
                   : axes_prev_.end();
+  const auto hist_before = [](const FloePairHistory& h, const CandidatePair& p) {
+    return h.i < p.i || (h.i == p.i && h.j < p.j);
+  };
+  auto hist = begin < end ? std::lower_bound(floe_history_.begin(), floe_history_.end(),
+                                             pairs_[begin], hist_before)
+                          : floe_history_.end();
   for (std::size_t k = begin; k < end; ++k) {
     const CandidatePair& p = pairs_[k];
     SeparatingAxis& next = axes_next_[k];
@@ -190,13 +268,20 @@ void ContactPipeline::narrow_range(const FloeSoA& floes, double dt_s, std::size_
       posed_i = p.i;
       pose_a = floes.pose(p.i);
       twist_a = floes.twist(p.i);
-      shapes_[p.i].transform_into(pose_a, w.posed_a);
+      posed_a = &posed(p.i, pose_a);
     }
     pose_b = floes.pose(p.j);
-    shapes_[p.j].transform_into(pose_b, w.posed_b);
-    const ContactRecord* rec = history_.find(make_pair_key(p.i, p.j));  // low = i: sign +1
-    const Vec3* warm = rec != nullptr && rec->has_normal ? &rec->normal : nullptr;
-    const CommonPlaneResult cp = common_plane(w.posed_a, w.posed_b, warm);
+    const core::PosedPolyhedron* posed_b = &w.posed_b;
+    if (p.j % Worker::kPoseSlots != p.i % Worker::kPoseSlots) {
+      posed_b = &posed(p.j, pose_b);
+    } else {  // would evict A
+      pose_packed(p.j, pose_b, w.posed_b);
+    }
+    while (hist != floe_history_.end() && hist_before(*hist, p)) ++hist;
+    const FloePairHistory* rec =
+        hist != floe_history_.end() && hist->i == p.i && hist->j == p.j ? &*hist : nullptr;
+    const Vec3* warm = rec != nullptr ? &rec->normal : nullptr;
+    const CommonPlaneResult cp = common_plane(*posed_a, *posed_b, warm);
     if (!cp.in_contact || !(cp.depth_m > 0.0)) {
       if (cp.depth_m < 0.0) {  // a separating axis: test it first next time
         next.separated = true;
@@ -240,7 +325,7 @@ void ContactPipeline::hull_range(const FloeSoA& floes, std::size_t h, const core
     w.triangles.clear();
     hull.query(c - r, c + r, w.triangles, w.stamp, ++w.stamp_value);
     if (w.triangles.empty()) continue;
-    shapes_[i].transform_into(floe_pose, w.posed_b);
+    pose_packed(i, floe_pose, w.posed_b);
     const BodyState floe_body{&floe_pose, &floe_twist, mass_kg_[i], radius_m_[i]};
     // First the panels this floe touches, then the laws: each panel's spring gets its share of
     // the floe's contact area, A_i / sum A, so that the floe meets one stiffness k however finely
@@ -401,12 +486,17 @@ void ContactPipeline::commit(const FloeSoA& floes, std::span<const core::Pose> h
                              ContactOutput* out) {
   run(floes, hull_poses, hull_twists, step_s, committed_);
   history_.begin_step();
+  // Floe pairs: results_ is in (i, j) order, so the new list comes out sorted; pairs that did
+  // not touch are simply not carried over.
+  floe_history_next_.clear();
   for (const PairResult& r : results_) {
-    ContactRecord& rec = history_.find_or_insert(make_pair_key(r.a, r.b));  // a < b: low = a
+    FloePairHistory& rec = floe_history_next_.emplace_back();
+    rec.i = r.a;  // a < b: A = the low id
+    rec.j = r.b;
     commit_history(rec.law, r.force);
     rec.normal = r.normal;
-    rec.has_normal = true;
   }
+  floe_history_.swap(floe_history_next_);
   const auto n = static_cast<std::uint32_t>(shapes_.size());
   for (const PairResult& r : hull_results_) {
     // Stored for A = the floe (low id): the hull's vectors flip.

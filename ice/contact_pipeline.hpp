@@ -104,7 +104,10 @@ class ContactPipeline {
     return hulls_[hull].panel_loads();
   }
   const HullContactModel& hull(std::size_t h) const { return hulls_[h]; }
-  const ContactHistory& history() const { return history_; }
+  // Committed pairs: floe-floe pairs (kept in (i, j) order beside the pair list) plus hull panels
+  // (hash table).
+  std::size_t history_size() const { return floe_history_.size() + history_.size(); }
+  const ContactHistory& hull_history() const { return history_; }
 
   // Largest stable explicit step (s) from the stiffest law and the lightest floe (against an equal
   // floe for ice-ice, against the immovable hull for ice-hull), times the safety factor; `reason`
@@ -141,8 +144,34 @@ class ContactPipeline {
   // Gap along the global axis n between floes i and j (> 0: proven apart) from the body-frame
   // vertices and the poses: no posing of the full polyhedra.
   double gap_along(const FloeSoA& floes, std::size_t i, std::size_t j, const core::Vec3& n) const;
+  // Committed history of a floe-floe pair in contact at the last commit (A = floe i < j), kept in
+  // (i, j) order: the candidate pairs come sorted the same way, so a merge join finds it (no
+  // hashing, no stale sweep: commit rewrites the list from the contacts in pair order).
+  struct FloePairHistory {
+    std::uint32_t i = 0, j = 0;
+    ContactHistoryState law;
+    core::Vec3 normal = core::Vec3::Zero();  // last common-plane normal, i -> j (warm start)
+  };
+  // The body-frame data that posing and the separating-axis test read (vertices, face normals and
+  // offsets, edge directions), packed floe after floe in one array in floe order: the floes are
+  // neighbours in memory as they are in the pair list, instead of seven heap blocks per shape.
+  struct PackedShape {
+    std::size_t offset = 0;  // into packed_
+    int vertices = 0, faces = 0, edge_dirs = 0;
+  };
+  // shapes_[i].transform_into(pose, out) from the packed copy: the same arithmetic, the same bits.
+  void pose_packed(std::size_t i, const core::Pose& pose, core::PosedPolyhedron& out) const;
   struct Worker {
     core::PosedPolyhedron posed_a, posed_b;
+    // Direct-mapped cache of posed floes (slot = id mod kPoseSlots), valid for one run: pairs come
+    // sorted by i and the floes are Morton-ordered, so the partners j of nearby i recur and most
+    // floes are posed once per run instead of once per pair. Posing is deterministic, so a cached
+    // copy is bit-identical to a fresh one.
+    static constexpr std::uint32_t kPoseSlots = 64;
+    std::vector<core::PosedPolyhedron> pose_cache;
+    std::vector<std::uint32_t> pose_id;
+    std::vector<std::uint64_t> pose_run;
+    std::uint64_t run = 0;
     std::vector<std::uint32_t> triangles, stamp;
     std::uint32_t stamp_value = 0;
     std::vector<PairResult> pair_results;       // this worker's floe-floe contacts, pair order
@@ -164,9 +193,12 @@ class ContactPipeline {
   std::vector<double> mass_kg_;
   std::vector<core::Mat3> inertia_;
   std::vector<double> radius_m_;  // bounding radius about the centre of mass
+  std::vector<PackedShape> packed_shape_;
+  std::vector<double> packed_;
   ContactSettings settings_;
   std::vector<HullContactModel> hulls_;
-  ContactHistory history_;
+  ContactHistory history_;                                         // hull pairs
+  std::vector<FloePairHistory> floe_history_, floe_history_next_;  // floe pairs, (i, j) order
   DefaultBroadphase broadphase_;
   std::vector<double> sx_, sy_, sz_, sr_;  // sphere SoA
   std::vector<CandidatePair> pairs_;
