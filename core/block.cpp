@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/errors.hpp"
+
 namespace icesim::core {
 
 Block::Block(std::string name) : name_(std::move(name)) {}
@@ -80,6 +82,14 @@ OutputId Block::declare_output(std::string name, PortType type, std::string unit
 
 void Block::implicit_derivatives(double, ConstStateView, StateView dx) const {
   std::fill(dx.all().begin(), dx.all().end(), 0.0);
+}
+
+bool Block::implicit_setup(double, ConstStateView, double) {
+  throw RunError(name_ + ": implicit_setup called on a block without its own implicit solver");
+}
+
+void Block::implicit_solve(StateView) const {
+  throw RunError(name_ + ": implicit_solve called on a block without its own implicit solver");
 }
 
 }  // namespace icesim::core

@@ -198,6 +198,18 @@ class Block {
   // The largest stable fixed step of the explicit part alone (what limits an IMEX step).
   virtual double explicit_part_step_limit() const { return stable_step_limit(); }
   virtual std::string explicit_part_step_reason() const { return stable_step_reason(); }
+  // Optional block-level solver of the IMEX stage systems (docs/integrators.md). Because the
+  // implicit part depends on the block's own states only, the Newton matrix I - gamma J_I is
+  // block diagonal over blocks and each block's diagonal block can be solved on its own. A block
+  // that provides a solver solves (I - gamma J_i) z = b on its state slice, J_i the Jacobian of
+  // implicit_derivatives() over its states; otherwise the integrator builds a difference-quotient
+  // band Jacobian of the block's slice (half-bandwidth implicit_bandwidth()) and a band LU.
+  virtual bool provides_implicit_solver() const { return false; }
+  // Evaluates J_i at (t, x) and prepares the solve for this gamma. Returns false when the matrix
+  // cannot be factored (the step is then retried smaller). Called before implicit_solve().
+  virtual bool implicit_setup(double t, ConstStateView x, double gamma);
+  // Overwrites b (the block's slice of the right-hand side) with z, from the last setup.
+  virtual void implicit_solve(StateView b_in_z_out) const;
 
   // Lets StateBuffer changes of size reach the block's segment table (System only).
   void resize_segments(const std::vector<std::size_t>& sizes);

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/implicit_stage_solver.hpp"
 #include "core/nvector.hpp"
 
 namespace icesim::core {
@@ -76,6 +77,12 @@ struct Integrator::Impl {
   std::vector<double> backup;
   long prior_steps = 0;
   long prior_rhs = 0;
+  long prior_nni = 0, prior_ncf = 0, prior_setups = 0;
+  // IMEX: the Newton systems' solver, what the custom SUNLinearSolver reaches it through, and
+  // the error weights for its difference quotients.
+  std::unique_ptr<ImplicitStageSolver> stage;
+  std::shared_ptr<void> ls_content_owner;  // the custom SUNLinearSolver's content
+  N_Vector ewt = nullptr;
 
   void free_solver() {
     if (erk) {
@@ -85,6 +92,14 @@ struct Integrator::Impl {
       ARKStepGetNumRhsEvals(erk, &nfe, &nfi);
       prior_steps += n;
       prior_rhs += nfe + nfi;
+      if (stage) {
+        long nni = 0, ncf = 0;
+        ARKStepGetNumNonlinSolvIters(erk, &nni);
+        ARKStepGetNumNonlinSolvConvFails(erk, &ncf);
+        prior_nni += nni;
+        prior_ncf += ncf;
+        prior_setups += stage->setups();
+      }
       ARKStepFree(&erk);
     }
     if (cvode) {
@@ -98,6 +113,9 @@ struct Integrator::Impl {
     if (ls) SUNLinSolFree(ls);
     if (jac) SUNMatDestroy(jac);
     if (y) N_VDestroy(y);
+    if (ewt) N_VDestroy(ewt);
+    stage.reset();
+    ewt = nullptr;
     erk = cvode = nullptr;
     ls = nullptr;
     jac = nullptr;
@@ -153,6 +171,59 @@ ARKodeButcherTable make_table(const std::string& method) {
   return nullptr;
 }
 
+// The SUNLinearSolver of the IMEX Newton iterations: a direct solver whose matrix is a
+// placeholder; Integrator::linsys_callback (ARKStepSetLinSysFn) sets up the
+// ImplicitStageSolver where ARKODE would build I - gamma J, and solve() calls it.
+struct LsContent {
+  ImplicitStageSolver* solver = nullptr;
+  std::exception_ptr* error = nullptr;
+};
+SUNLinearSolver_Type ls_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
+SUNLinearSolver_ID ls_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+int ls_nothing(SUNLinearSolver) { return 0; }
+int ls_setup(SUNLinearSolver, SUNMatrix) { return 0; }  // done in linsys_callback
+int ls_solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, double) {
+  auto* c = static_cast<LsContent*>(s->content);
+  try {
+    const sunindextype n = N_VGetLength(b);
+    double* xd = nvector_data(x);
+    const double* bd = nvector_data(b);
+    std::copy(bd, bd + n, xd);
+    c->solver->solve(std::span<double>(xd, static_cast<std::size_t>(n)));
+    return 0;
+  } catch (...) {
+    *c->error = std::current_exception();
+    return SUNLS_PACKAGE_FAIL_UNREC;
+  }
+}
+int ls_free(SUNLinearSolver s) {
+  s->content = nullptr;  // owned by Integrator::Impl
+  SUNLinSolFreeEmpty(s);
+  return 0;
+}
+SUNLinearSolver make_stage_linear_solver(LsContent* content, SUNContext ctx) {
+  SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
+  if (!s) return nullptr;
+  s->content = content;
+  s->ops->gettype = ls_type;
+  s->ops->getid = ls_id;
+  s->ops->initialize = ls_nothing;
+  s->ops->setup = ls_setup;
+  s->ops->solve = ls_solve;
+  s->ops->free = ls_free;
+  return s;
+}
+SUNMatrix_ID placeholder_id(SUNMatrix) { return SUNMATRIX_CUSTOM; }
+void placeholder_destroy(SUNMatrix a) { SUNMatFreeEmpty(a); }
+// ARKODE's direct-solver path wants a matrix; the stage solver keeps its own.
+SUNMatrix make_placeholder_matrix(SUNContext ctx) {
+  SUNMatrix a = SUNMatNewEmpty(ctx);
+  if (!a) return nullptr;
+  a->ops->getid = placeholder_id;
+  a->ops->destroy = placeholder_destroy;
+  return a;
+}
+
 }  // namespace
 
 Integrator::Integrator(System& system, IntegratorSettings settings)
@@ -192,6 +263,24 @@ int Integrator::explicit_callback(double t, N_Vector yv, N_Vector dv, void* user
     const std::span<double> dx(nvector_data(dv), m.size);
     self->system_.evaluate_explicit(t, m.t, h, x, dx);
     return 0;
+  } catch (...) {
+    m.error = std::current_exception();
+    return -1;
+  }
+}
+
+int Integrator::linsys_callback(double t, N_Vector yv, N_Vector, SUNMatrix, SUNMatrix, int,
+                                int* jcur, double gamma, void* user, N_Vector, N_Vector, N_Vector) {
+  auto* self = static_cast<Integrator*>(user);
+  Impl& m = *self->impl_;
+  try {
+    double h = self->settings_.step_s;
+    check_arkode(ARKStepGetCurrentStep(m.erk, &h), "ARKStepGetCurrentStep", t);
+    check_arkode(ARKStepGetErrWeights(m.erk, m.ewt), "ARKStepGetErrWeights", t);
+    *jcur = 1;  // the Jacobians are always evaluated afresh (cheap next to ARKODE's reuse logic)
+    const std::span<const double> x(nvector_data(yv), m.size);
+    const std::span<const double> w(nvector_data(m.ewt), m.size);
+    return m.stage->setup(t, x, gamma, w, h) ? 0 : 1;  // 1: singular, recoverable
   } catch (...) {
     m.error = std::current_exception();
     return -1;
@@ -274,17 +363,23 @@ void Integrator::start(double t, const std::vector<double>& x) {
                      m.erk, four ? ARKODE_ARK436L2SA_DIRK_6_3_4 : ARKODE_ARK324L2SA_DIRK_4_2_3,
                      four ? ARKODE_ARK436L2SA_ERK_6_3_4 : ARKODE_ARK324L2SA_ERK_4_2_3),
                  "ARKStepSetTableNum", t);
-    // Newton on the implicit stages with a band matrix: states no block treats implicitly have
-    // zero implicit derivatives, so their rows are identity; the band Jacobian comes from
-    // ARKODE's difference quotients (mu + ml + 1 implicit evaluations per Jacobian).
-    const auto n = static_cast<sunindextype>(m.size);
-    const auto bw = static_cast<sunindextype>(
-        std::min<std::size_t>(system_.implicit_bandwidth(), m.size > 0 ? m.size - 1 : 0));
-    m.jac = SUNBandMatrix(n, bw, bw, m.ctx);
-    check_ptr(m.jac, "SUNBandMatrix");
-    m.ls = SUNLinSol_Band(m.y, m.jac, m.ctx);
-    check_ptr(m.ls, "SUNLinSol_Band");
+    // Newton on the implicit stages. I - gamma J_I is block diagonal over blocks (each implicit
+    // part depends on its block's states only), so its systems go to the ImplicitStageSolver,
+    // block by block, through a custom direct SUNLinearSolver; ARKODE's linear-system function
+    // (ARKStepSetLinSysFn) is where it is set up, with ARKODE's t, state and gamma.
+    m.stage = std::make_unique<ImplicitStageSolver>(system_, settings_.block_stage_solvers, m.ctx);
+    m.ewt = make_nvector(static_cast<sunindextype>(m.size), m.ctx);
+    check_ptr(m.ewt, "N_Vector creation");
+    auto content = std::make_shared<LsContent>();
+    content->solver = m.stage.get();
+    content->error = &m.error;
+    m.ls_content_owner = content;
+    m.jac = make_placeholder_matrix(m.ctx);
+    check_ptr(m.jac, "SUNMatNewEmpty");
+    m.ls = make_stage_linear_solver(content.get(), m.ctx);
+    check_ptr(m.ls, "SUNLinSolNewEmpty");
     check_arkode(ARKStepSetLinearSolver(m.erk, m.ls, m.jac), "ARKStepSetLinearSolver", t);
+    check_arkode(ARKStepSetLinSysFn(m.erk, &Integrator::linsys_callback), "ARKStepSetLinSysFn", t);
     check_arkode(ARKStepSetMaxNumSteps(m.erk, 100000000), "ARKStepSetMaxNumSteps", t);
     check_arkode(ARKStepSetFixedStep(m.erk, settings_.step_s), "ARKStepSetFixedStep", t);
     m.h_imex = settings_.step_s;
@@ -397,6 +492,17 @@ IntegratorStats Integrator::stats() const {
   s.steps = m.prior_steps + n;
   s.rhs_evaluations = m.prior_rhs + nfe;
   s.restarts = m.restarts;
+  s.newton_iterations = m.prior_nni;
+  s.newton_failures = m.prior_ncf;
+  s.linear_setups = m.prior_setups;
+  if (m.erk && m.stage) {
+    long nni = 0, ncf = 0;
+    ARKStepGetNumNonlinSolvIters(m.erk, &nni);
+    ARKStepGetNumNonlinSolvConvFails(m.erk, &ncf);
+    s.newton_iterations += nni;
+    s.newton_failures += ncf;
+    s.linear_setups += m.stage->setups();
+  }
   return s;
 }
 

@@ -12,8 +12,9 @@
 //   adaptive implicit (CVODE):                      cvode_bdf (stiff), cvode_adams
 //   fixed-step IMEX (ARKStep additive Runge-Kutta, Kennedy & Carpenter 2003):
 //     imex_ark324 (order 3), imex_ark436 (order 4). The blocks' implicit parts
-//     (Block::implicit_derivatives) are solved by Newton with a band matrix of the system's
-//     implicit bandwidth and a difference-quotient band Jacobian; the rest is explicit.
+//     (Block::implicit_derivatives) are solved by Newton; its linear systems go to
+//     core::ImplicitStageSolver, block by block (a block's own solver, or a difference-quotient
+//     band Jacobian of its slice); the rest is explicit.
 #include <exception>
 #include <memory>
 #include <string>
@@ -21,7 +22,8 @@
 
 #include "core/system.hpp"
 
-struct _generic_N_Vector;  // SUNDIALS' N_Vector, kept out of this header
+struct _generic_N_Vector;   // SUNDIALS' N_Vector, kept out of this header
+struct _generic_SUNMatrix;  // SUNDIALS' SUNMatrix
 
 namespace icesim::core {
 
@@ -31,6 +33,9 @@ struct IntegratorSettings {
   double relative_tolerance = 1e-6;
   double absolute_tolerance = 1e-9;
   double max_step_s = 0.0;  // adaptive: largest step (0: no limit)
+  // IMEX: solve the Newton systems with the blocks' own solvers where they provide one (false:
+  // a difference-quotient band Jacobian and band LU for every block's slice).
+  bool block_stage_solvers = true;
 
   bool fixed_step() const;
   bool imex() const;  // an imex_* method: fixed step limited by the explicit parts only
@@ -43,6 +48,9 @@ struct IntegratorStats {
   long steps = 0;
   long rhs_evaluations = 0;
   long restarts = 0;
+  long newton_iterations = 0;  // IMEX: nonlinear (Newton) iterations over all stages
+  long newton_failures = 0;    // IMEX: Newton convergence failures
+  long linear_setups = 0;      // IMEX: Jacobian evaluations and factorisations
 };
 
 class Integrator {
@@ -65,6 +73,10 @@ class Integrator {
   static int rhs_callback(double t, _generic_N_Vector* y, _generic_N_Vector* ydot, void* user);
   static int explicit_callback(double t, _generic_N_Vector* y, _generic_N_Vector* ydot, void* user);
   static int implicit_callback(double t, _generic_N_Vector* y, _generic_N_Vector* ydot, void* user);
+  static int linsys_callback(double t, _generic_N_Vector* y, _generic_N_Vector* fy,
+                             _generic_SUNMatrix* a, _generic_SUNMatrix* m, int jok, int* jcur,
+                             double gamma, void* user, _generic_N_Vector* tmp1,
+                             _generic_N_Vector* tmp2, _generic_N_Vector* tmp3);
 
   System& system_;
   IntegratorSettings settings_;
