@@ -37,6 +37,8 @@ class ImplicitStageSolver {
   void solve(std::span<double> b);
 
   long setups() const { return setups_; }
+  // True when no block needs the difference-quotient fallback.
+  bool all_own_solvers() const { return fallback_.empty(); }
   // implicit_derivatives() calls made for difference-quotient Jacobians.
   long dq_evaluations() const { return dq_evaluations_; }
 

@@ -389,6 +389,11 @@ void Integrator::start(double t, const std::vector<double>& x) {
     // the maximum-order predictor (ARKODE predictor 1), without which the falling, slack start
     // of the catenary test does not converge even at 1/2048 of its step.
     check_arkode(ARKStepSetMaxNonlinIters(m.erk, 10), "ARKStepSetMaxNonlinIters", t);
+    // When every implicit block solves its own stage systems, a fresh Jacobian costs about one
+    // Newton iteration: take one every step (ARKODE's default reuses it for 20 steps), which
+    // cut the Newton iterations of the cable benchmark from 20 to 11 per step (docs/gear.md).
+    if (m.stage->all_own_solvers())
+      check_arkode(ARKStepSetLSetupFrequency(m.erk, 1), "ARKStepSetLSetupFrequency", t);
     check_arkode(ARKStepSetPredictorMethod(m.erk, 1), "ARKStepSetPredictorMethod", t);
     // Tolerances set the Newton iteration's convergence test (a WRMS norm of the correction).
     check_arkode(

@@ -1,9 +1,11 @@
 #include "gear/cable_benchmark.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "core/errors.hpp"
 #include "core/integrator.hpp"
@@ -51,6 +53,48 @@ class RegularWave final : public core::WaterKinematics {
   double a_, w_, k_;
 };
 
+struct RunOutcome {
+  long steps = 0;
+  double t = 0.0, wall = 0.0;
+  core::IntegratorStats stats;
+  std::vector<double> tension;  // top tension every kSampleInterval_s
+};
+
+RunOutcome run_once(core::System& sys, const core::IntegratorSettings& s, double seconds) {
+  core::Integrator integ(sys, s);
+  std::vector<double> x(sys.state_size());
+  sys.initial_state(x);
+  integ.start(0.0, x);
+  std::size_t port = 0;
+  const auto& ports = sys.block(0).output_ports();
+  for (std::size_t k = 0; k < ports.size(); ++k)
+    if (ports[k].name == "top_tension") port = ports[k].offset;
+  RunOutcome r;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto samples = static_cast<long>(std::floor(seconds / kSampleInterval_s + 1e-9));
+  for (long k = 1; k <= samples + 1; ++k) {
+    const double t_out = std::min(seconds, static_cast<double>(k) * kSampleInterval_s);
+    while (r.t < t_out - 1e-12) {
+      r.t = integ.step(t_out, x);
+      ++r.steps;
+    }
+    if (k <= samples) {
+      sys.evaluate_outputs(r.t, x);
+      r.tension.push_back(sys.outputs_of(0)[port]);
+    }
+    if (t_out >= seconds) break;
+  }
+  r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.stats = integ.stats();
+  return r;
+}
+
+double rms(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x * x;
+  return v.empty() ? 0.0 : std::sqrt(s / static_cast<double>(v.size()));
+}
+
 }  // namespace
 
 CableBenchmarkResult run_cable_benchmark(int segments, double seconds) {
@@ -58,7 +102,7 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds) {
 }
 
 CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostream& out,
-                                         const std::string& method, double step_s) {
+                                         const CableBenchmarkOptions& options) {
   if (segments < 1) throw core::InputError("--nodes: expected at least 1 segment");
   if (!(seconds > 0)) throw core::InputError("--seconds: expected a positive number");
   CableParams p;
@@ -80,43 +124,63 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
   sys.add(std::make_unique<CableBlock>("cable", p, sea));
   sys.finalize();
   core::IntegratorSettings s;
-  s.method = method;
+  s.method = options.method;
+  s.block_stage_solvers = options.block_stage_solvers;
+  s.relative_tolerance = options.relative_tolerance;
+  s.absolute_tolerance = options.absolute_tolerance;
   if (!s.fixed_step()) throw core::InputError("--method: expected a fixed-step method");
   std::string reason;
   const double limit = sys.stable_step_limit(&reason, s.imex());
-  s.step_s = step_s > 0 ? step_s
-             : s.imex() ? std::min(0.9 * limit, kDefaultImexStep_s)
-                        : 0.9 * limit;
+  s.step_s = options.step_s > 0 ? options.step_s
+             : s.imex()         ? std::min(0.9 * limit, kDefaultImexStep_s)
+                                : 0.9 * limit;
   if (s.step_s > limit)
     throw core::InputError("--step: " + std::to_string(s.step_s) + " s exceeds the stable step " +
                            std::to_string(limit) + " s (" + reason + ")");
-  core::Integrator integ(sys, s);
-  std::vector<double> x(sys.state_size());
-  sys.initial_state(x);
-  integ.start(0.0, x);
-  const auto t0 = std::chrono::steady_clock::now();
-  double t = 0.0;
-  long steps = 0;
-  while (t < seconds - 1e-12) {
-    t = integ.step(seconds, x);
-    ++steps;
-  }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const RunOutcome run = run_once(sys, s, seconds);
   CableBenchmarkResult r;
   r.segments = segments;
   r.nodes = segments + 1;
-  r.steps = steps;
+  r.steps = run.steps;
   r.method = s.method;
   r.step_s = s.step_s;
-  r.simulated_s = t;
-  r.wall_s = wall;
-  r.node_steps_per_s = static_cast<double>(r.nodes) * static_cast<double>(steps) / wall;
-  r.real_time_factor = t / wall;
+  r.simulated_s = run.t;
+  r.wall_s = run.wall;
+  r.node_steps_per_s = static_cast<double>(r.nodes) * static_cast<double>(run.steps) / run.wall;
+  r.real_time_factor = run.t / run.wall;
+  r.newton_per_step = static_cast<double>(run.stats.newton_iterations) /
+                      static_cast<double>(std::max(1L, run.stats.steps));
+  r.newton_failures = run.stats.newton_failures;
+  r.linear_setups = run.stats.linear_setups;
+  r.tension_rms = rms(run.tension);
   out << "cable: " << segments << " segments, " << r.nodes << " nodes, " << s.method << " step "
-      << s.step_s << " s (stable step " << limit << " s: " << reason << "), " << steps
+      << s.step_s << " s (stable step " << limit << " s: " << reason << "), " << run.steps
       << " steps\n";
   out << "node-steps/s: " << r.node_steps_per_s << "\n";
   out << "real-time factor: " << r.real_time_factor << "\n";
+  if (s.imex())
+    out << "newton iterations per step: " << r.newton_per_step << " (" << r.linear_setups
+        << " Jacobian setups, " << r.newton_failures << " convergence failures, "
+        << (s.block_stage_solvers ? "block stage solvers" : "difference-quotient band") << ")\n";
+  if (options.reference) {
+    core::IntegratorSettings sr = s;
+    sr.step_s = s.step_s / 8;
+    sr.relative_tolerance = 1e-9;
+    sr.absolute_tolerance = 1e-11;
+    r.reference_step_s = sr.step_s;
+    const RunOutcome ref = run_once(sys, sr, seconds);
+    r.reference_tension_rms = rms(ref.tension);
+    r.rms_relative_error =
+        std::abs(r.tension_rms - r.reference_tension_rms) / r.reference_tension_rms;
+    const std::size_t m = std::min(ref.tension.size(), run.tension.size());
+    for (std::size_t k = 0; k < m; ++k)
+      r.max_relative_error =
+          std::max(r.max_relative_error,
+                   std::abs(run.tension[k] - ref.tension[k]) / r.reference_tension_rms);
+    out << "top tension rms: " << r.tension_rms << " N, reference (step " << sr.step_s
+        << " s, Newton tolerances 1e-9/1e-11): " << r.reference_tension_rms << " N, rms error "
+        << r.rms_relative_error << ", max error " << r.max_relative_error << " of the rms\n";
+  }
   return r;
 }
 

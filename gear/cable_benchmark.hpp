@@ -19,14 +19,36 @@ struct CableBenchmarkResult {
   double wall_s = 0.0;
   double node_steps_per_s = 0.0;  // nodes x steps / wall time
   double real_time_factor = 0.0;  // simulated time / wall time
+  // IMEX: Newton iterations (over all implicit stages) per step, Newton convergence failures,
+  // Jacobian setups.
+  double newton_per_step = 0.0;
+  long newton_failures = 0, linear_setups = 0;
+  // Accuracy: the top tension sampled every kSampleInterval_s, against the same run at 1/8 of
+  // the step (NaN when the reference is not run).
+  double reference_step_s = 0.0;
+  double tension_rms = 0.0, reference_tension_rms = 0.0;
+  double rms_relative_error = 0.0;  // |rms - reference rms| / reference rms
+  double max_relative_error = 0.0;  // max |T - T_ref| / reference rms
 };
 
-// Runs the benchmark and prints "node-steps/s: X" and "real-time factor: Y" to `out`.
+struct CableBenchmarkOptions {
+  std::string method = "imex_ark324";
+  double step_s = 0.0;              // 0: chosen as above
+  bool reference = true;            // also run the 1/8-step reference (not timed)
+  bool block_stage_solvers = true;  // false: DQ band fallback for the Newton systems
+  // IMEX: the Newton iteration's tolerances (core::IntegratorSettings); the reference always
+  // uses relative 1e-9, absolute 1e-11.
+  double relative_tolerance = 1e-6;
+  double absolute_tolerance = 1e-9;
+};
+inline constexpr double kSampleInterval_s = 0.1;
+
+// Runs the benchmark and prints "node-steps/s: X", "real-time factor: Y", the Newton iterations
+// per step and the top tension's error against the reference to `out`.
 // step_s 0: chosen as above.
 inline constexpr double kDefaultImexStep_s = 0.05;
 CableBenchmarkResult run_cable_benchmark(int segments, double seconds);
 CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostream& out,
-                                         const std::string& method = "imex_ark324",
-                                         double step_s = 0.0);
+                                         const CableBenchmarkOptions& options = {});
 
 }  // namespace icesim::gear

@@ -30,8 +30,7 @@ inline void add_drag(double s, double cdn, double cdt, double cda, double rx, do
 // tension is continuous where a slack segment turns taut (the Kelvin-Voigt force C de/dt
 // would jump there; cf. Hunt & Crossley 1975 for the same device in contact). Newton's
 // iteration in the IMEX methods needs a continuous right-hand side.
-constexpr double kDampingRampStrain = 1e-5;
-inline double damping_ramp(double e) { return std::fmin(1.0, e / kDampingRampStrain); }
+inline double damping_ramp(double e) { return std::fmin(1.0, e / CableBlock::kDampingRampStrain); }
 }  // namespace
 
 CableBlock::CableBlock(std::string name, CableParams p,
@@ -158,6 +157,15 @@ void CableBlock::resize_workspace() {
     v->assign(n, 0.0);
   for (auto* v : {&wi_.qx, &wi_.qy, &wi_.qz}) v->assign(n - 1, 0.0);
   wi_.eta_t = std::numeric_limits<double>::quiet_NaN();
+  // Node properties depend on the top segment's (winch) length only at nodes 0 and 1.
+  props_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) props_[i] = node_props(i, seg_l0_[0]);
+  for (auto* v : {&wj_.al, &wj_.ad, &wj_.au, &wj_.bl, &wj_.bd, &wj_.bu})
+    v->assign(n, core::Mat3::Zero());
+  wj_.prescribed.assign(n, 0);
+  wj_.c.assign(n, core::Vec3::Zero());
+  wj_.r.assign(n, core::Vec3::Zero());
+  wj_.s.resize(n);
 }
 
 void CableBlock::initial_state(core::StateView x) const {
@@ -272,7 +280,7 @@ void CableBlock::compute(const core::StepContext& c, core::ConstStateView xs) co
 
   double bed_force = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const NodeProps np = node_props(i, top_len);
+    const NodeProps np = cached_props(i, top_len);
     const double m = np.m, vol = np.vol, cdn = np.cdn, cdt = np.cdt, can = np.can, cat = np.cat,
                  dl = np.dl;
     mass_total += pm_mass_[i];
@@ -438,14 +446,9 @@ double CableBlock::submerged_share(double depth, double d) const {
   return d > 0 ? std::clamp(depth / d + 0.5, 0.0, 1.0) : (depth > 0 ? 1.0 : 0.0);
 }
 
-void CableBlock::implicit_derivatives(double t, core::ConstStateView xs, core::StateView dx) const {
-  // The stiff part of derivatives(): dx/dt = v, and the axial tension, seabed contact and drag
-  // through the same mass matrix, from the cable's own states (the prescribed nodes' states
-  // track the prescribed motion). Everything else is left to the explicit part.
+void CableBlock::load_implicit_nodes(double t, core::ConstStateView xs) const {
   const std::size_t n = node_count();
   const auto st = xs[nodes_];
-  auto d = dx.all();
-  std::fill(d.begin(), d.end(), 0.0);
   if (st.size() != kStride * n) throw core::RunError(name() + ": node state size mismatch");
   ImplicitWork& w = wi_;
   for (std::size_t i = 0; i < n; ++i) {
@@ -461,6 +464,17 @@ void CableBlock::implicit_derivatives(double t, core::ConstStateView xs, core::S
     water_->kinematics(t, w.x, w.y, w.z, w.u, w.v, w.w, w.ax, w.ay, w.az, w.pd);
     w.eta_t = t;
   }
+}
+
+void CableBlock::implicit_derivatives(double t, core::ConstStateView xs, core::StateView dx) const {
+  // The stiff part of derivatives(): dx/dt = v, and the axial tension, seabed contact and drag
+  // through the same mass matrix, from the cable's own states (the prescribed nodes' states
+  // track the prescribed motion). Everything else is left to the explicit part.
+  const std::size_t n = node_count();
+  auto d = dx.all();
+  std::fill(d.begin(), d.end(), 0.0);
+  load_implicit_nodes(t, xs);
+  ImplicitWork& w = wi_;
   const double top_len = xs[top_len_][0];
   const double top_rate = winch_rate(t, top_len);
   std::fill(w.fx.begin(), w.fx.end(), 0.0);
@@ -490,7 +504,7 @@ void CableBlock::implicit_derivatives(double t, core::ConstStateView xs, core::S
     const bool prescribed = (i == 0 && p_.top_end != EndKind::kFree) ||
                             (i + 1 == n && p_.bottom_end == EndKind::kFixed);
     if (prescribed) continue;
-    const NodeProps np = node_props(i, top_len);
+    const NodeProps np = cached_props(i, top_len);
     double fx = w.fx[i], fy = w.fy[i], fz = w.fz[i];
     if (bed_) {
       const SeabedForce b =

@@ -26,6 +26,7 @@
 
 #include "core/block.hpp"
 #include "core/water_kinematics.hpp"
+#include "gear/block_tridiagonal.hpp"
 #include "gear/cable_params.hpp"
 #include "gear/cable_stable_step.hpp"
 
@@ -48,12 +49,23 @@ class CableBlock final : public core::Block {
   bool has_implicit_part() const override { return true; }
   void implicit_derivatives(double t, core::ConstStateView x, core::StateView dx) const override;
   std::size_t implicit_bandwidth() const override { return kStride + 6; }
+  // The stage systems (I - gamma J) z = b of the implicit part, solved by eliminating the
+  // velocities: a block-tridiagonal system in the node positions (gear/cable_implicit_solver.cpp).
+  bool provides_implicit_solver() const override { return true; }
+  bool implicit_setup(double t, core::ConstStateView x, double gamma) override;
+  void implicit_solve(core::StateView b_in_z_out) const override;
+  // The Jacobian the stage solver uses, dense over the block's states (row-major), for tests:
+  // exact for the axial tension and the seabed; the drag's and the mass matrix's dependence on
+  // the node tangent and submerged share, and the top length's column, are left out.
+  std::vector<double> implicit_jacobian(double t, core::ConstStateView x) const;
   double explicit_part_step_limit() const override { return explicit_.limit_s; }
   std::string explicit_part_step_reason() const override { return explicit_.reason; }
 
   // Layout of the block's state: top length, then kStride values per node, then hauled mass.
   static constexpr std::size_t kStride = 6;
   static constexpr double kTrackTime_s = 0.1;  // relaxation of a prescribed node's state
+  // Strain over which the internal damping grows from zero (cable_block.cpp, damping_ramp).
+  static constexpr double kDampingRampStrain = 1e-5;
   static std::size_t position_index(std::size_t node, int axis) {
     return 1 + kStride * node + static_cast<std::size_t>(axis);
   }
@@ -84,9 +96,15 @@ class CableBlock final : public core::Block {
     double m, vol, cdn, cdt, can, cat, dl, d;
   };
   NodeProps node_props(std::size_t i, double top_len) const;
+  // node_props from props_ (nodes 2 on, which do not depend on the top length) or computed.
+  NodeProps cached_props(std::size_t i, double top_len) const {
+    return i < 2 ? node_props(i, top_len) : props_[i];
+  }
   double submerged_share(double depth, double diameter) const;
   void compute(const core::StepContext& c, core::ConstStateView x) const;
   void resize_workspace();
+  void load_implicit_nodes(double t, core::ConstStateView x) const;       // wi_ from the state
+  void implicit_jacobian_blocks(double t, core::ConstStateView x) const;  // fills wj_ A, B
   double winch_rate(double t, double top_len) const;  // d(top unstretched length)/dt
   core::Vec3 top_point(const core::StepContext& c, core::Twist* twist, core::Pose* pose) const;
 
@@ -98,6 +116,7 @@ class CableBlock final : public core::Block {
   Segments seg_;
   std::vector<double> pm_mass_, pm_volume_, pm_cda_, pm_ca_;  // per node point masses
   StableStep stable_, explicit_;
+  std::vector<NodeProps> props_;  // per node, set by resize_workspace
   double initial_mass_ = 0.0;
 
   core::StateId top_len_, nodes_, hauled_;
@@ -122,6 +141,17 @@ class CableBlock final : public core::Block {
     double eta_t = std::numeric_limits<double>::quiet_NaN();
   };
   mutable ImplicitWork wi_;
+  // The stage solver's workspace: per node the 3x3 blocks of d(acceleration)/d(positions) (a*)
+  // and d(acceleration)/d(velocities) (b*) to the previous, own and next node, the reduced
+  // position system, and the solve's vectors. Sized with the node count (resize_workspace).
+  struct JacobianWork {
+    std::vector<core::Mat3> al, ad, au, bl, bd, bu;
+    std::vector<char> prescribed;
+    std::vector<core::Vec3> c, r;
+    BlockTridiagonal3 s;
+    double gamma = 0.0;
+  };
+  mutable JacobianWork wj_;
 };
 
 }  // namespace icesim::gear

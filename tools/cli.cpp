@@ -23,7 +23,8 @@ const std::map<std::string, Command>& commands() {
       {"run", {command_run, "run a scenario and write DIR/results.h5"}},
       {"bench",
        {command_bench,
-        "throughput benchmarks: bench cable --nodes N [--seconds S] [--method M] [--step DT]"}},
+        "throughput benchmarks: bench cable --nodes N [--seconds S] [--method M] [--step DT] "
+        "[--rtol R] [--atol A] [--dq-band] [--no-reference]"}},
       {"check", {command_check, "validate a scenario and print it fully resolved; runs nothing"}},
       {"hydro",
        {command_hydro,
@@ -66,7 +67,8 @@ void print_help() {
       "  icesim sweep FILE --emit-slurm [--out DIR] | --case-index I [--out DIR] | --summarize\n"
       "  icesim water-entry RESULTS.h5 [--cable NAME] [--after T] [--fraction F] [--bins N]\n"
       "               [--json]\n"
-      "  icesim bench cable --nodes N [--seconds S] [--method M] [--step DT]\n"
+      "  icesim bench cable --nodes N [--seconds S] [--method M] [--step DT] [--dq-band] "
+      "[--no-reference]\n"
       "  icesim bench contact --floes N --concentration C [--steps S] [--threads T]\n\n"
       "options:\n"
       "  --help     this text        --version  the version and git revision\n\n"

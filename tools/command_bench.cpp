@@ -1,5 +1,6 @@
-// icesim bench cable --nodes N [--seconds S] [--method M] [--step DT]
-// Throughput benchmarks of the hot loops, printed as figures (never asserted in tests).
+// icesim bench cable --nodes N [--seconds S] [--method M] [--step DT] [--rtol R] [--atol A]
+// [--dq-band] [--no-reference] Throughput benchmarks of the hot loops, printed as figures (never
+// asserted in tests).
 #include <cstdio>
 #include <iostream>
 
@@ -13,7 +14,8 @@ namespace icesim::tools {
 namespace {
 
 int bench_cable(const std::vector<std::string>& args) {
-  Options opt(args, {"--nodes", "--seconds", "--method", "--step"}, {});
+  Options opt(args, {"--nodes", "--seconds", "--method", "--step", "--rtol", "--atol"},
+              {"--dq-band", "--no-reference"});
   if (!opt.positional().empty())
     throw UsageError{"unexpected argument '" + opt.positional()[0] + "'"};
   const long segments = opt.integer("--nodes", 100);
@@ -22,8 +24,18 @@ int bench_cable(const std::vector<std::string>& args) {
   if (!(seconds > 0)) throw UsageError{"--seconds: expected a positive simulated duration"};
   const double step = opt.number("--step", 0.0);
   if (step < 0) throw UsageError{"--step: expected a positive step in seconds"};
-  gear::run_cable_benchmark(static_cast<int>(segments), seconds, std::cout,
-                            opt.value("--method", "imex_ark324"), step);
+  gear::CableBenchmarkOptions o;
+  o.method = opt.value("--method", "imex_ark324");
+  o.step_s = step;
+  o.reference = !opt.flag("--no-reference");
+  o.block_stage_solvers = !opt.flag("--dq-band");
+  o.relative_tolerance = opt.number("--rtol", 1e-6);
+  o.absolute_tolerance = opt.number("--atol", 1e-9);
+  if (!(o.relative_tolerance >= 1e-14 && o.relative_tolerance <= 0.1))
+    throw UsageError{"--rtol: expected 1e-14 to 0.1"};
+  if (!(o.absolute_tolerance >= 1e-16 && o.absolute_tolerance <= 1.0))
+    throw UsageError{"--atol: expected 1e-16 to 1"};
+  gear::run_cable_benchmark(static_cast<int>(segments), seconds, std::cout, o);
   return 0;
 }
 

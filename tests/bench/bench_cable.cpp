@@ -1,5 +1,5 @@
-// Cable throughput: a 100 m pot line of N segments hanging in regular waves, fixed-step rk4 at
-// 90 % of the stable step (gear/cable_benchmark.cpp). Reports node-steps per second and the
+// Cable throughput: a 100 m pot line of N segments hanging in regular waves, imex_ark324 at
+// 50 ms with the cable's own stage solver (gear/cable_benchmark.cpp). Reports node-steps per second and the
 // real-time factor as counters.
 #include <benchmark/benchmark.h>
 
@@ -12,7 +12,9 @@ static void BM_CableInWaves(benchmark::State& state) {
   double node_steps = 0.0, rtf = 0.0;
   for (auto _ : state) {
     std::ostringstream quiet;
-    const auto r = icesim::gear::run_cable_benchmark(segments, 2.0, quiet);
+    icesim::gear::CableBenchmarkOptions o;
+    o.reference = false;  // throughput only
+    const auto r = icesim::gear::run_cable_benchmark(segments, 2.0, quiet, o);
     node_steps = r.node_steps_per_s;
     rtf = r.real_time_factor;
   }
