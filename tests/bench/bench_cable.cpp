@@ -1,6 +1,6 @@
 // Cable throughput: a 100 m pot line of N segments hanging in regular waves, imex_ark324 at
-// 50 ms with the cable's own stage solver (gear/cable_benchmark.cpp). Reports node-steps per second and the
-// real-time factor as counters.
+// 50 ms with the cable's own stage solver (gear/cable_benchmark.cpp). Reports node-steps per second
+// and the real-time factor as counters.
 #include <benchmark/benchmark.h>
 
 #include <sstream>
