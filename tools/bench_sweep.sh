@@ -18,9 +18,15 @@ awk -v s="$start" -v e="$end" -v n="$cases" -v j="$jobs" 'BEGIN {
   t = e - s
   printf "bench_sweep: %d cases with %d jobs in %.1f s wall (%.1f min), %.1f cases/hour\n", n, j, t, t / 60, n / t * 3600
 }'
-awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "wall_time_s") w = i; next }
-         { sum += $w; if ($w > max) max = $w; n++ }
-         END { if (n) printf "bench_sweep: per-case wall time mean %.1f s, max %.1f s\n", sum / n, max }' \
-  "$out/sweep/summary.csv"
+# The summary is CSV with quoted fields (a coupled axis's list value such as "[40, -170]" holds a
+# comma), so it is read with Python's csv module, not split on commas.
+/usr/bin/env python3 - "$out/sweep/summary.csv" <<'PY'
+import csv, sys
+rows = [r for r in csv.DictReader(open(sys.argv[1])) if r.get("wall_time_s")]
+w = [float(r["wall_time_s"]) for r in rows]
+if w:
+    print("bench_sweep: per-case wall time mean %.1f s, max %.1f s, sum %.0f s"
+          % (sum(w) / len(w), max(w), sum(w)))
+PY
 [ "${KEEP:-0}" = 1 ] && echo "bench_sweep: kept $out/sweep"
 exit "$status"
