@@ -256,14 +256,41 @@ void FloeHydrodynamics::add_diffraction_and_drag(std::size_t f, const core::Mat3
   mb.z() -= k_y * std::abs(w.z()) * w.z();
 }
 
-void FloeHydrodynamics::patch_kinematics(double t) const {
-  const std::size_t n = size();
+void FloeHydrodynamics::set_active_floes(std::span<const std::uint32_t> ascending_ids) {
+  for (std::size_t k = 0; k < ascending_ids.size(); ++k) {
+    if (ascending_ids[k] >= size() || (k > 0 && ascending_ids[k] <= ascending_ids[k - 1]))
+      throw core::RunError("floe hydrodynamics: active floe ids must ascend and be below " +
+                           std::to_string(size()));
+  }
+  all_active_ = false;
+  active_.assign(ascending_ids.begin(), ascending_ids.end());
+  active_area_w_.clear();
+  active_slope_w_.clear();
+  if (area_w_.empty()) return;
+  const std::size_t nc = area_w_.size() / size();
+  for (const std::uint32_t f : active_) {
+    active_area_w_.insert(active_area_w_.end(), area_w_.begin() + f * nc,
+                          area_w_.begin() + (f + 1) * nc);
+    active_slope_w_.insert(active_slope_w_.end(), slope_w_.begin() + f * nc,
+                           slope_w_.begin() + (f + 1) * nc);
+  }
+}
+
+void FloeHydrodynamics::set_all_floes_active() {
+  all_active_ = true;
+  active_.clear();
+  active_area_w_.clear();
+  active_slope_w_.clear();
+}
+
+void FloeHydrodynamics::patch_kinematics(double t, std::size_t n) const {
   const auto sp = [n](std::vector<double>& v) { return std::span<double>(v.data(), n); };
   if (sea_) {
-    sea_->surface_patch(
-        t, sp(px_), sp(py_), sp(pz_),
-        {sp(peta_), sp(pex_), sp(pey_), sp(pu_), sp(pv_), sp(pw_), sp(pax_), sp(pay_), sp(paz_),
-         sp(pfx_), sp(pfy_), sp(pfz_), sp(pjx_), sp(pjy_), area_w_, slope_w_});
+    const bool all = all_active_;
+    sea_->surface_patch(t, sp(px_), sp(py_), sp(pz_),
+                        {sp(peta_), sp(pex_), sp(pey_), sp(pu_), sp(pv_), sp(pw_), sp(pax_),
+                         sp(pay_), sp(paz_), sp(pfx_), sp(pfy_), sp(pfz_), sp(pjx_), sp(pjy_),
+                         all ? area_w_ : active_area_w_, all ? slope_w_ : active_slope_w_});
     return;
   }
   // Any other water: point queries, slopes and the a_z gradient by central differences over
@@ -300,27 +327,31 @@ void FloeHydrodynamics::compute_local_plane(double t, std::span<const double> po
                                             std::span<const double> angular_velocity,
                                             std::span<double> force_body,
                                             std::span<double> moment_body) const {
-  const std::size_t n = size();
+  // Patch point k belongs to floe id_of(k): every floe, or the active ones.
+  const std::size_t m = all_active_ ? size() : active_.size();
+  const auto id_of = [&](std::size_t k) { return all_active_ ? k : std::size_t{active_[k]}; };
   // 1. One kinematics batch at every floe's nominal centre of buoyancy.
-  for (std::size_t f = 0; f < n; ++f) {
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t f = id_of(k);
     const core::Vec3 b =
         quat_at(orientation, f) * core::Vec3(0.0, 0.0, cob_z_[f]) + vec_at(position, f);
-    px_[f] = b.x();
-    py_[f] = b.y();
-    pz_[f] = b.z();
+    px_[k] = b.x();
+    py_[k] = b.y();
+    pz_[k] = b.z();
   }
-  patch_kinematics(t);
+  patch_kinematics(t, m);
 
   const bool waves = p_.froude_krylov;
-  for (std::size_t f = 0; f < n; ++f) {
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t f = id_of(k);
     const core::Mat3 r = quat_at(orientation, f).toRotationMatrix();
     const core::Mat3 rt = r.transpose();
     const core::Vec3 c = vec_at(position, f);
     // 2. The prism below the local tangent plane z = eta_c + s . (x - x_B) (calm level plane
     // without wave pressure). Depth below it, s(r_b) = s0 + g . r_b in the body frame.
-    const double eta = waves ? peta_[f] : 0.0;
-    const double sx = waves ? pex_[f] : 0.0, sy = waves ? pey_[f] : 0.0;
-    const double s0 = eta + sx * (c.x() - px_[f]) + sy * (c.y() - py_[f]) - c.z();
+    const double eta = waves ? peta_[k] : 0.0;
+    const double sx = waves ? pex_[k] : 0.0, sy = waves ? pey_[k] : 0.0;
+    const double s0 = eta + sx * (c.x() - px_[k]) + sy * (c.y() - py_[k]) - c.z();
     const core::Vec3 g = rt * core::Vec3(sx, sy, -1.0);
     const std::size_t o0 = outline_begin_[f], no = outline_begin_[f + 1] - o0;
     const PrismBelowPlane wet = prism_below_plane(std::span<const double>(ox_.data() + o0, no),
@@ -328,7 +359,7 @@ void FloeHydrodynamics::compute_local_plane(double t, std::span<const double> po
                                                   half_t_[f], s0, g, clip_x_, clip_y_);
     // 3. Froude-Krylov of a small body in the linear pressure field grad p = -rho (a + g e_z):
     // F = rho V (a + g e_z) (DNV-RP-C205 sec. 6.2.2; Newman 1977 sec. 4.16), acting at r_B.
-    const core::Vec3 a = waves ? core::Vec3(pfx_[f], pfy_[f], pfz_[f]) : core::Vec3::Zero();
+    const core::Vec3 a = waves ? core::Vec3(pfx_[k], pfy_[k], pfz_[k]) : core::Vec3::Zero();
     const core::Vec3 force = rho_ * wet.volume_m3 * (a + core::Vec3(0.0, 0.0, g_));
     core::Vec3 fb = rt * force;
     core::Vec3 mb = wet.centroid_m.cross(fb);
@@ -336,15 +367,15 @@ void FloeHydrodynamics::compute_local_plane(double t, std::span<const double> po
       // The vertical acceleration varies across the waterplane as J . r (body: R^T J), which
       // gives the pitch/roll moment rho integral r x (0, 0, J . r) dV ~ rho V (<y J.r>, -<x J.r>)
       // with the outline's second moments (the depth-decay term of the wave pitch moment).
-      const core::Vec3 jb = rt * core::Vec3(pjx_[f], pjy_[f], 0.0);
+      const core::Vec3 jb = rt * core::Vec3(pjx_[k], pjy_[k], 0.0);
       const double xj = jb.x() * rxx_[f] + jb.y() * rxy_[f];
       const double yj = jb.x() * rxy_[f] + jb.y() * ryy_[f];
       mb.x() += rho_ * wet.volume_m3 * yj;
       mb.y() -= rho_ * wet.volume_m3 * xj;
     }
     // 4.-5. Diffraction and drag with the kinematics at B.
-    add_diffraction_and_drag(f, rt, core::Vec3(pu_[f], pv_[f], pw_[f]),
-                             core::Vec3(pax_[f], pay_[f], paz_[f]), velocity, angular_velocity, fb,
+    add_diffraction_and_drag(f, rt, core::Vec3(pu_[k], pv_[k], pw_[k]),
+                             core::Vec3(pax_[k], pay_[k], paz_[k]), velocity, angular_velocity, fb,
                              mb);
     for (int d = 0; d < 3; ++d) {
       force_body[3 * f + d] = fb[d];

@@ -99,6 +99,12 @@ class FloeHydrodynamics {
                std::span<const double> velocity, std::span<const double> angular_velocity,
                std::span<double> force_body, std::span<double> moment_body) const;
 
+  // Restricts compute() to the listed floes (ascending ids; the ice field's active region): the
+  // others' wrench entries are left as they were. The local-plane model then samples the waves
+  // only at those floes; the panel model still computes every floe. Default: all floes.
+  void set_active_floes(std::span<const std::uint32_t> ascending_ids);
+  void set_all_floes_active();
+
   const FloeAddedMass& added_mass(std::size_t i) const { return added_mass_[i]; }
   double waterplane_area_m2(std::size_t i) const { return area_[i]; }
   double draught_m(std::size_t i) const { return draught_[i]; }  // free-floating
@@ -118,7 +124,7 @@ class FloeHydrodynamics {
                            std::span<double> moment_body) const;
   // Surface patch kinematics at the points px_, py_, pz_ (SeaState's batch, or point queries of
   // any other WaterKinematics).
-  void patch_kinematics(double t) const;
+  void patch_kinematics(double t, std::size_t points) const;
   // Adds diffraction and Morison drag to the body-frame wrench of floe f; ub, ab: water velocity
   // and acceleration (global) at the floe's reference point.
   void add_diffraction_and_drag(std::size_t f, const core::Mat3& rt, const core::Vec3& ub,
@@ -155,6 +161,10 @@ class FloeHydrodynamics {
       pfx_, pfy_, pfz_, pjx_, pjy_;
   // Equivalent-disc waterplane averages per floe and wave component (floe-major).
   std::vector<double> area_w_, slope_w_;
+  // Active floes (local plane): patch point k is floe active_[k]; the weights compacted likewise.
+  bool all_active_ = true;
+  std::vector<std::uint32_t> active_;
+  std::vector<double> active_area_w_, active_slope_w_;
   mutable std::vector<double> clip_x_, clip_y_;
 };
 

@@ -386,16 +386,27 @@ void ContactPipeline::run(const FloeSoA& floes, std::span<const core::Pose> hull
   out.hull_wrench.assign(hulls_.size(), core::Wrench{});
   out.floe_floe_contacts = out.floe_hull_contacts = out.plastic_contacts = out.sliding_contacts = 0;
 
-  // Spheres about the centres of mass.
-  for (std::size_t i = 0; i < n; ++i) {
-    sx_[i] = floes.x[i];
-    sy_[i] = floes.y[i];
-    sz_[i] = floes.z[i];
-    sr_[i] = radius_m_[i];
+  // Spheres about the centres of mass, of the active floes only (slot k holds floe id_of(k)).
+  const std::size_t m = all_active_ ? n : active_.size();
+  const auto id_of = [&](std::size_t k) { return all_active_ ? k : std::size_t{active_[k]}; };
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t i = id_of(k);
+    sx_[k] = floes.x[i];
+    sy_[k] = floes.y[i];
+    sz_[k] = floes.z[i];
+    sr_[k] = radius_m_[i];
   }
   timers_.pose_s += seconds_since(t0);
   t0 = Clock::now();
-  broadphase_.find_pairs(SphereSet{sx_, sy_, sz_, sr_}, pairs_);
+  const auto head = [m](std::vector<double>& v) { return std::span<const double>(v.data(), m); };
+  broadphase_.find_pairs(SphereSet{head(sx_), head(sy_), head(sz_), head(sr_)}, pairs_);
+  if (!all_active_) {
+    // Slots -> floe ids; the ids ascend with the slots, so the (i, j) order is kept.
+    for (CandidatePair& p : pairs_) {
+      p.i = active_[p.i];
+      p.j = active_[p.j];
+    }
+  }
   timers_.candidate_pairs += pairs_.size();
   timers_.broadphase_s += seconds_since(t0);
 
@@ -421,7 +432,8 @@ void ContactPipeline::run(const FloeSoA& floes, std::span<const core::Pose> hull
     const HullContactModel& hull = hulls_[h];
     const Vec3 hc = hull_poses[h].to_global(hull.sphere_centre_body_m());
     hull_candidates_.clear();
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::size_t i = id_of(k);
       const double rr = hull.sphere_radius_m() + radius_m_[i];
       const double dx = floes.x[i] - hc.x(), dy = floes.y[i] - hc.y(), dz = floes.z[i] - hc.z();
       if (dx * dx + dy * dy + dz * dz <= rr * rr)
@@ -473,6 +485,20 @@ void ContactPipeline::run(const FloeSoA& floes, std::span<const core::Pose> hull
     add(r.b, -r.force.force_on_a_n, r.point, -r.force.torque_on_a_nm);
   }
   timers_.reduce_s += seconds_since(t0);
+}
+
+void ContactPipeline::set_active_floes(std::span<const std::uint32_t> ascending_ids) {
+  for (std::size_t k = 0; k < ascending_ids.size(); ++k) {
+    if (ascending_ids[k] >= shapes_.size() || (k > 0 && ascending_ids[k] <= ascending_ids[k - 1]))
+      throw core::RunError("contact: active floe ids must ascend and be below the floe count");
+  }
+  all_active_ = false;
+  active_.assign(ascending_ids.begin(), ascending_ids.end());
+}
+
+void ContactPipeline::set_all_floes_active() {
+  all_active_ = true;
+  active_.clear();
 }
 
 void ContactPipeline::evaluate(const FloeSoA& floes, std::span<const core::Pose> hull_poses,

@@ -82,6 +82,11 @@ class ContactPipeline {
   std::size_t add_hull(core::TriangleMesh hull_body_frame_mesh);
 
   std::size_t floe_count() const { return shapes_.size(); }
+  // Restricts contact to the listed floes (ascending ids; the ice field's active region,
+  // docs/floes.md): the others are neither candidates nor touched, as if absent. Default: all.
+  void set_active_floes(std::span<const std::uint32_t> ascending_ids);
+  void set_all_floes_active();
+  bool all_floes_active() const { return all_active_; }
   std::size_t hull_count() const { return hulls_.size(); }
   int threads() const { return threads_; }
 
@@ -205,6 +210,8 @@ class ContactPipeline {
   std::vector<SeparatingAxis> axes_prev_, axes_next_;  // last run's pairs; this run's (per pair)
   std::vector<PairResult> results_;  // floe-floe contacts of the last run, in (i, j) order
   std::vector<std::uint32_t> hull_candidates_;
+  bool all_active_ = true;
+  std::vector<std::uint32_t> active_;     // ascending floe ids when !all_active_
   std::vector<PairResult> hull_results_;  // all hull contacts of the last run, in order
   std::vector<std::uint32_t> hull_of_result_;
   ContactOutput committed_;

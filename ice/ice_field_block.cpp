@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "core/errors.hpp"
@@ -123,6 +124,16 @@ void IceFieldBlock::build(const FloeField& field) {
           declare_output("floes_in_" + r.name, core::PortType::kScalar, "1", true));
     region_counts_.assign(p_.regions.size(), 0.0);
   }
+  if (p_.active.enabled) {
+    if (!has_hull_pose_) {
+      has_hull_pose_ = true;
+      hull_pose_in_ = declare_input("hull_pose", core::PortType::kPose);
+    }
+    is_active_.assign(n, 0);
+    active_ids_.reserve(n);
+    next_ids_.reserve(n);
+    active_out_ = declare_output("active_floe_count", core::PortType::kScalar, "1", true);
+  }
   held_z_.assign(n, 0.0);
   held_q_.assign(4 * n, 0.0);
 }
@@ -141,6 +152,7 @@ void IceFieldBlock::initial_state(core::StateView x) const {
     }
     q[4 * i] = 1.0;
     q[4 * i + 1] = q[4 * i + 2] = q[4 * i + 3] = 0.0;
+    if (p_.start_with_the_water) set_moving_with_the_water(0.0, i, pos, q, v, w);
   }
 }
 
@@ -158,19 +170,49 @@ double IceFieldBlock::calm_potential_energy_j(core::ConstStateView x, std::size_
   return mass_[i] * g * pose.position.z() + water_->water_density() * g * s.depth_integral_m4;
 }
 
+bool IceFieldBlock::select_active(const core::Pose& vessel,
+                                  std::span<const double> positions) const {
+  select_active_floes(p_.active, vessel, positions, next_ids_);
+  entered_ids_.clear();
+  if (active_selected_ && next_ids_ == active_ids_) return false;
+  // The floes that enter now (in the new list, not in the old; both ascend).
+  if (active_selected_) {
+    std::set_difference(next_ids_.begin(), next_ids_.end(), active_ids_.begin(), active_ids_.end(),
+                        std::back_inserter(entered_ids_));
+  }
+  active_selected_ = true;
+  active_ids_.swap(next_ids_);
+  std::fill(is_active_.begin(), is_active_.end(), std::uint8_t{0});
+  for (const std::uint32_t i : active_ids_) is_active_[i] = 1;
+  hydro_.set_active_floes(active_ids_);
+  if (contact_) contact_->set_active_floes(active_ids_);
+  // The held wrench of a floe that just entered is stale (or was never computed).
+  hydro_interval_index_ = -1;
+  return true;
+}
+
+void IceFieldBlock::ensure_active_selected(const core::StepContext& c,
+                                           core::ConstStateView x) const {
+  if (p_.active.enabled && !active_selected_)
+    select_active(c.input_pose(hull_pose_in_), x[position_]);
+}
+
 void IceFieldBlock::outputs(const core::StepContext& c, core::ConstStateView x,
                             core::OutputView y) const {
-  const std::size_t n = floe_count();
+  ensure_active_selected(c, x);
+  const std::size_t n = floe_count(), na = active_floe_count();
   const auto v = x[velocity_];
   double sum = 0.0, mx = 0.0, ke = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t k = 0; k < na; ++k) {
+    const std::size_t i = p_.active.enabled ? active_ids_[k] : k;
     const double s = vec_at(v, i).norm();
     sum += s;
     mx = std::max(mx, s);
     ke += kinetic_energy_j(x, i);
   }
   y.set(count_out_, static_cast<double>(n));
-  y.set(mean_speed_out_, sum / static_cast<double>(n));
+  if (p_.active.enabled) y.set(active_out_, static_cast<double>(na));
+  y.set(mean_speed_out_, na > 0 ? sum / static_cast<double>(na) : 0.0);
   y.set(max_speed_out_, mx);
   y.set(energy_out_, ke);
   compute_contact_forces(c, x);
@@ -188,7 +230,9 @@ void IceFieldBlock::outputs(const core::StepContext& c, core::ConstStateView x,
 
 void IceFieldBlock::fill_contact_state(core::ConstStateView x) const {
   const auto pos = x[position_], q = x[orientation_], v = x[velocity_], w = x[angular_velocity_];
-  for (std::size_t i = 0; i < floe_count(); ++i) {
+  // Only the active floes: the pipeline reads no other.
+  for (std::size_t k = 0; k < active_floe_count(); ++k) {
+    const std::size_t i = p_.active.enabled ? active_ids_[k] : k;
     const core::Quat qi =
         core::Quat(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]).normalized();
     // The pipeline works in the global frame; the states hold body-frame velocities.
@@ -226,7 +270,8 @@ void IceFieldBlock::compute_contact_forces(const core::StepContext& c,
   // Trial stages integrate the tangential springs from the last committed (accepted) state.
   contact_->evaluate(floes, hull_pose_, hull_twist_, c.time() - c.step_start(), contact_out_);
   const auto q = x[orientation_];
-  for (std::size_t i = 0; i < floe_count(); ++i) {
+  for (std::size_t k = 0; k < active_floe_count(); ++k) {
+    const std::size_t i = p_.active.enabled ? active_ids_[k] : k;
     const core::Quat qi =
         core::Quat(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]).normalized();
     // derivatives() works in the body frame.
@@ -250,13 +295,57 @@ void IceFieldBlock::commit_step(const core::StepContext& c, core::ConstStateView
 
 core::EventResult IceFieldBlock::after_step(const core::StepContext& c, core::StateBuffer& x) {
   core::EventResult r;
-  if (c.time() < p_.stop_after_s) return r;
+  if (p_.active.enabled) {
+    // Update times k * interval; the +1e-9 keeps a step ending on one from rounding below it.
+    const auto k = static_cast<long>(std::floor(c.time() / p_.active.update_interval_s + 1e-9));
+    if (k > active_update_index_) {
+      active_update_index_ = k;
+      // A new selection changes the right-hand side: restart the integrator (no stale stages).
+      r.state_changed = select_active(c.input_pose(hull_pose_in_), x[position_]);
+      for (const std::uint32_t i : entered_ids_) enter_with_the_water(c.time(), i, x);
+    }
+  }
+  if (p_.stop_regions.empty() || c.time() < p_.stop_after_s) return r;
   count_floes_in_regions(p_.regions, c.input_pose(hull_pose_in_), x[position_], region_counts_);
   for (std::size_t k : p_.stop_regions)
     if (region_counts_[k] > 0.0) return r;
   r.stop = true;
   r.message = "no floe left in the stop_when_empty regions: the field has passed";
   return r;
+}
+
+void IceFieldBlock::enter_with_the_water(double t, std::size_t i, core::StateBuffer& x) const {
+  set_moving_with_the_water(t, i, x[position_], x[orientation_], x[velocity_],
+                            x[angular_velocity_]);
+}
+
+void IceFieldBlock::set_moving_with_the_water(double t, std::size_t i, std::span<double> pos,
+                                              std::span<double> q, std::span<double> v,
+                                              std::span<double> w) const {
+  // Level (the yaw kept), the heave at the local surface, the velocity the drift plus the waves'
+  // orbital velocity at the floe's centre: the state the undisturbed floes settle into once
+  // their start-up transient has decayed. With the floe's drag as the only damping of that
+  // transient (decay times of tens of seconds), a floe started at the drift velocity keeps a
+  // velocity offset of the orbital speed, different from its neighbours' if they started at
+  // another wave phase (floes entering the active region at different times), and they collide.
+  const double px = pos[3 * i], py = pos[3 * i + 1];
+  const double z = initial_position_[i].z() + water_->elevation_at(t, px, py);
+  double u[1], vv[1], ww[1], ax[1], ay[1], az[1], pd[1];
+  water_->kinematics(t, std::span<const double>(&px, 1), std::span<const double>(&py, 1),
+                     std::span<const double>(&z, 1), u, vv, ww, ax, ay, az, pd);
+  const core::Vec3 orbital = core::Vec3(u[0], vv[0], ww[0]) - water_->current();
+  const double yaw = horizontal_yaw_rad(quat_at(q, i).normalized());
+  const core::Quat level(Eigen::AngleAxisd(yaw, core::Vec3::UnitZ()));
+  const core::Vec3 vb = level.conjugate() * (p_.drift_velocity_m_s + orbital);
+  pos[3 * i + 2] = z;
+  q[4 * i] = level.w();
+  q[4 * i + 1] = level.x();
+  q[4 * i + 2] = level.y();
+  q[4 * i + 3] = level.z();
+  for (int d = 0; d < 3; ++d) {
+    v[3 * i + d] = vb[d];
+    w[3 * i + d] = 0.0;
+  }
 }
 
 double IceFieldBlock::stable_step_limit() const {
@@ -300,6 +389,7 @@ void IceFieldBlock::update_hydro(const core::StepContext& c, core::ConstStateVie
 
 void IceFieldBlock::derivatives(const core::StepContext& c, core::ConstStateView x,
                                 core::StateView dx) const {
+  ensure_active_selected(c, x);
   update_hydro(c, x);
   const std::size_t n = floe_count();
   const auto pos_in = x[orientation_];
@@ -307,7 +397,17 @@ void IceFieldBlock::derivatives(const core::StepContext& c, core::ConstStateView
   auto dp = dx[position_], dq = dx[orientation_], dv = dx[velocity_], dw = dx[angular_velocity_];
   const double g = water_->gravity();
   const bool correct = p_.hydro_interval_s > 0.0 && p_.hold_restoring_correction;
+  const bool masked = p_.active.enabled;
   for (std::size_t i = 0; i < n; ++i) {
+    if (masked && is_active_[i] == 0) {
+      // Dormant: carried with the drift, attitude, heave and velocity states frozen.
+      for (int d = 0; d < 3; ++d) {
+        dp[3 * i + d] = p_.drift_velocity_m_s[d];
+        dv[3 * i + d] = dw[3 * i + d] = 0.0;
+      }
+      dq[4 * i] = dq[4 * i + 1] = dq[4 * i + 2] = dq[4 * i + 3] = 0.0;
+      continue;
+    }
     const double qw = pos_in[4 * i], qx = pos_in[4 * i + 1], qy = pos_in[4 * i + 2],
                  qz = pos_in[4 * i + 3];
     const double n2 = qw * qw + qx * qx + qy * qy + qz * qz;

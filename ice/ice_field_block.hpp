@@ -7,6 +7,8 @@
 //   floe_velocity          3N  m/s    velocity of the centre of mass, body frame
 //   floe_angular_velocity  3N  rad/s  body frame
 // Outputs: floe_count, mean_speed (m/s), max_speed (m/s), kinetic_energy (J, with added mass);
+// with an active region (ice/active_region.hpp) the last three are over the active floes and
+// active_floe_count is added;
 // with detection regions, floes_in_<region> (count of floe centres inside, ice/detection_regions).
 // Input hull_pose (the vessel) when there is a hull or a detection region.
 //
@@ -60,7 +62,8 @@ class IceFieldBlock final : public core::Block {
   bool has_commit_step() const override { return contact_ != nullptr; }
   void commit_step(const core::StepContext& c, core::ConstStateView x) override;
   // Ends the run once the stop_when_empty regions are all empty (the field has passed).
-  bool has_events() const override { return !p_.stop_regions.empty(); }
+  // Also re-selects the active floes (active_region) every update interval.
+  bool has_events() const override { return !p_.stop_regions.empty() || p_.active.enabled; }
   core::EventResult after_step(const core::StepContext& c, core::StateBuffer& x) override;
   double stable_step_limit() const override;
   std::string stable_step_reason() const override;
@@ -81,6 +84,12 @@ class IceFieldBlock final : public core::Block {
   double kinetic_energy_j(core::ConstStateView x, std::size_t i) const;
   double calm_potential_energy_j(core::ConstStateView x, std::size_t i) const;
 
+  // Floes simulated now (all of them without an active region); ids ascending.
+  std::size_t active_floe_count() const {
+    return p_.active.enabled ? active_ids_.size() : floe_count();
+  }
+  bool is_active(std::size_t i) const { return !p_.active.enabled || is_active_[i] != 0; }
+
   core::StateId position_id() const { return position_; }
   core::StateId orientation_id() const { return orientation_; }
   core::StateId velocity_id() const { return velocity_; }
@@ -99,7 +108,7 @@ class IceFieldBlock final : public core::Block {
 
   IceFieldParams p_;
   std::shared_ptr<const core::WaterKinematics> water_;
-  hydro::FloeHydrodynamics hydro_;
+  mutable hydro::FloeHydrodynamics hydro_;  // mutable: its active-floe mask follows the region
   std::vector<FloeShape> shapes_;
   std::vector<core::Vec3> initial_position_;
   // Per floe (SoA where the hot loop reads them).
@@ -129,6 +138,21 @@ class IceFieldBlock final : public core::Block {
   mutable std::vector<double> region_counts_;
   core::InputId hull_pose_in_, hull_twist_in_;
   core::OutputId hull_wrench_out_, contacts_out_;
+  // Active region: the selection is made at the first evaluation, then after steps ending on an
+  // update time; it changes the right-hand side, so the integrator restarts when it changes.
+  bool select_active(const core::Pose& vessel, std::span<const double> positions) const;
+  void ensure_active_selected(const core::StepContext& c, core::ConstStateView x) const;
+  mutable bool active_selected_ = false;
+  // A floe that enters the region starts moving with the water (see after_step); with
+  // start_with_the_water every floe does so at t = 0.
+  void enter_with_the_water(double t, std::size_t i, core::StateBuffer& x) const;
+  void set_moving_with_the_water(double t, std::size_t i, std::span<double> pos,
+                                 std::span<double> q, std::span<double> v,
+                                 std::span<double> w) const;
+  mutable std::vector<std::uint32_t> active_ids_, next_ids_, entered_ids_;
+  mutable std::vector<std::uint8_t> is_active_;
+  long active_update_index_ = 0;  // index of the last update time handled
+  core::OutputId active_out_;
   mutable long hydro_interval_index_ = -1;       // interval of the held hydro wrench (-1: none)
   mutable std::vector<double> held_z_, held_q_;  // heave (N) and attitude (4N) when held
 };

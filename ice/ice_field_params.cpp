@@ -94,6 +94,7 @@ IceFieldParams IceFieldParams::read(const core::ParamReader& r, const core::Buil
   const std::vector<double> drift = r.numbers("drift_velocity", {0.0, 0.0});
   r.require(drift.size() == 2 || drift.size() == 3, "drift_velocity", "[u, v] or [u, v, w] in m/s");
   p.drift_velocity_m_s = core::Vec3(drift[0], drift[1], drift.size() == 3 ? drift[2] : 0.0);
+  p.start_with_the_water = r.boolean("start_with_the_water", p.start_with_the_water);
   p.record_states = r.boolean("record_states", p.record_states);
   p.validate();
   if (const auto c = r.optional_child("contact")) {
@@ -106,6 +107,7 @@ IceFieldParams IceFieldParams::read(const core::ParamReader& r, const core::Buil
       r.fail("hull", "a `contact` section too (a hull only acts through contact)");
   }
   p.regions = read_detection_regions(r);
+  p.active = read_active_region(r);
   if (const auto stop = r.optional_child("stop_when_empty")) {
     const YAML::Node names = stop->raw("regions");
     stop->require(names.IsSequence() && names.size() > 0, "regions",

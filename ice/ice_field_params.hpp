@@ -9,6 +9,7 @@
 #include "core/polygon.hpp"
 #include "core/types.hpp"
 #include "hydro/floe_hydrodynamics.hpp"
+#include "ice/active_region.hpp"
 #include "ice/contact_settings.hpp"
 #include "ice/detection_regions.hpp"
 #include "ice/floe_field.hpp"
@@ -28,6 +29,10 @@ struct IceFieldParams {
   double hydro_interval_s = 0.0;             // hydro_interval: 0 = every evaluation
   bool hold_restoring_correction = true;     // hydro_hold_correction: linear restoring on the hold
   core::Vec3 drift_velocity_m_s = core::Vec3::Zero();  // drift_velocity: initial, global frame
+  // start_with_the_water: at t = 0 the floes ride the waves (heave at the surface, drift plus
+  // orbital velocity) instead of floating level at rest relative to the drift; floes entering
+  // the active region always do.
+  bool start_with_the_water = false;
   bool record_states = true;     // record_states: write the floe states (13 N columns) every output
   bool contact_enabled = false;  // contact: present -> floe-floe (and floe-hull) contact on
   ContactSettings contact;       // contact.ice_ice, contact.ice_hull, contact.safety_factor
@@ -37,6 +42,7 @@ struct IceFieldParams {
   // (the field has passed the ship), checked at accepted steps from `after` on.
   std::vector<std::size_t> stop_regions;  // indices into `regions`
   double stop_after_s = 0.0;
+  ActiveRegion active;  // active_region: only the floes inside are simulated (ice/active_region)
 
   void validate() const;  // throws core::InputError naming the key
   // Reads the block's mapping; the generator's seed defaults to the run seed.

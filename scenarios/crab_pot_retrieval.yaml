@@ -70,6 +70,7 @@ blocks:
     panel_size: 0
     hydro_interval: 0.1       # s: floe wave loads updated at 10 Hz, hydrostatics corrected
     drift_velocity: [-0.221, 0.117]
+    start_with_the_water: true  # floes start riding the waves, as those entering the region below
     record_states: false      # 13 values per floe at 50 Hz would be ~0.7 GB; the loads are kept
     contact:
       safety_factor: 0.35  # of 2/omega: heun with contact damping is stable there (docs/contact.md)
@@ -92,6 +93,12 @@ blocks:
     # passed the 63 m starboard band (about 37 s at U + 0.22 m/s). The starboard band itself is
     # not waited for: a floe caught on the bow or pinned to the side can ride with the ship.
     stop_when_empty: {regions: [approach], after: 45}
+    # Only the ice near the ship is simulated (docs/floes.md, "Active region"): from 40 m behind
+    # the stern to 100 m ahead of the bow (a floe entering there has 37 s or more, three wave
+    # periods, before the bow reaches it), 70 m to starboard, where the ice comes from, and 40 m
+    # to port. The rest of the field drifts with the current until the region reaches it. The
+    # sweep widens it for 20 m floes. docs/crab_pot.md compares ensembles with and without it.
+    active_region: {x: [-72, 132], y: [-70, 40], update_interval: 1.0}
   - type: cable
     name: gear
     # The pot string (REFERENCES.md sec. 5): 10 m rope segments with a heavier, shorter 2 m section

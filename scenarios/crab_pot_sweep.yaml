@@ -33,6 +33,10 @@ axes:
       floe_thickness: blocks.ice.field.generate.thickness
       field_size: [blocks.ice.field.generate.width, blocks.ice.field.generate.length]
       field_offset: blocks.ice.field.generate.offset
+      active_x: blocks.ice.active_region.x   # the simulated ice around the ship, scaled with
+      active_y: blocks.ice.active_region.y   # the floes: 20 m floes disturb ice further out
     values:
-      - {floe_size: 10, floe_thickness: 0.5, field_size: 300, field_offset: [40, -170]}
-      - {floe_size: 20, floe_thickness: 1.0, field_size: 600, field_offset: [40, -320]}
+      - {floe_size: 10, floe_thickness: 0.5, field_size: 300, field_offset: [40, -170],
+         active_x: [-72, 132], active_y: [-70, 40]}
+      - {floe_size: 20, floe_thickness: 1.0, field_size: 600, field_offset: [40, -320],
+         active_x: [-112, 172], active_y: [-110, 70]}

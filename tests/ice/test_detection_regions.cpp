@@ -13,6 +13,7 @@
 #include "ice/detection_regions.hpp"
 #include "ice/ice_field_block.hpp"
 #include "ice/register_ice_blocks.hpp"
+#include "tests/ice/ice_block_registry.hpp"
 
 namespace icesim {
 namespace {
@@ -60,13 +61,7 @@ TEST(DetectionRegions, HorizontalYawIgnoresRollAndPitch) {
   EXPECT_NEAR(ice::horizontal_yaw_rad(q), 0.7, 1e-12);
 }
 
-core::BlockRegistry registry() {
-  core::BlockRegistry reg;
-  core::register_core_blocks(reg);
-  ice::register_ice_blocks(reg);
-  reg.set_environment(hydro::make_environment);
-  return reg;
-}
+core::BlockRegistry registry() { return ice_testing::ice_registry(); }
 
 // A vessel stand-in (a rigid body moving at 2 m/s along +x) carries the regions across a field;
 // the outputs must equal a direct count of the floe centres at every output time.

@@ -20,6 +20,7 @@
 #include "ice/ice_field_block.hpp"
 #include "ice/register_ice_blocks.hpp"
 #include "tests/ice/box_floe_sim.hpp"
+#include "tests/ice/ice_block_registry.hpp"
 #include "verification/box_floe.hpp"
 
 namespace icesim {
@@ -317,13 +318,7 @@ TEST(IceFieldBlock, AllStagesOfAStepSeeTheSameHeldWrench) {
   EXPECT_NE(dx0[9], dx1[9]);
 }
 
-core::BlockRegistry registry() {
-  core::BlockRegistry r;
-  core::register_core_blocks(r);
-  ice::register_ice_blocks(r);
-  r.set_environment(hydro::make_environment);
-  return r;
-}
+core::BlockRegistry registry() { return ice_testing::ice_registry(); }
 
 const char* kScenario = R"(simulation:
   duration: 0.4

@@ -20,6 +20,7 @@
 #include "hydro/sea_state_reader.hpp"
 #include "ice/ice_field_block.hpp"
 #include "ice/register_ice_blocks.hpp"
+#include "tests/ice/ice_block_registry.hpp"
 
 namespace icesim {
 namespace {
@@ -178,13 +179,7 @@ TEST(IceFieldContact, PackedFieldAtRestInCalmWaterStaysAtRest) {
               max_ke);
 }
 
-core::BlockRegistry registry() {
-  core::BlockRegistry r;
-  core::register_core_blocks(r);
-  ice::register_ice_blocks(r);
-  r.set_environment(hydro::make_environment);
-  return r;
-}
+core::BlockRegistry registry() { return ice_testing::ice_registry(); }
 
 TEST(IceFieldContact, HullPushedThroughFieldHasZeroForceBeforeFirstContact) {
   // The crab vessel hull (60 m, bow at x = 31.12 m in its frame) driven at 1.5 m/s by
