@@ -113,6 +113,7 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
   rope.diameter_m = 0.014;
   rope.axial_stiffness_n = 2.0e5;
   rope.internal_damping_n_s = 2.0e2;
+  rope.bending_stiffness_n_m2 = options.bending_stiffness_n_m2;
   p.sections = {rope};
   p.point_masses = {PointMass{segments, 40.0, 0.01, 0.5, 1.2, 1.0}};  // a pot at the bottom
   p.top_end = EndKind::kFixed;
@@ -153,9 +154,9 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
   r.newton_failures = run.stats.newton_failures;
   r.linear_setups = run.stats.linear_setups;
   r.tension_rms = rms(run.tension);
-  out << "cable: " << segments << " segments, " << r.nodes << " nodes, " << s.method << " step "
-      << s.step_s << " s (stable step " << limit << " s: " << reason << "), " << run.steps
-      << " steps\n";
+  out << "cable: " << segments << " segments, " << r.nodes << " nodes, EI "
+      << options.bending_stiffness_n_m2 << " N m^2, " << s.method << " step " << s.step_s
+      << " s (stable step " << limit << " s: " << reason << "), " << run.steps << " steps\n";
   out << "node-steps/s: " << r.node_steps_per_s << "\n";
   out << "real-time factor: " << r.real_time_factor << "\n";
   if (s.imex())

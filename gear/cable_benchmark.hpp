@@ -40,6 +40,7 @@ struct CableBenchmarkOptions {
   // uses relative 1e-9, absolute 1e-11.
   double relative_tolerance = 1e-6;
   double absolute_tolerance = 1e-9;
+  double bending_stiffness_n_m2 = 0.0;  // EI of the rope (0: none, the default line)
 };
 inline constexpr double kSampleInterval_s = 0.1;
 

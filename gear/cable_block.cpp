@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "gear/cable_bending.hpp"
 
 namespace icesim::gear {
 
@@ -62,7 +63,9 @@ CableBlock::CableBlock(std::string name, CableParams p,
       seg_.cdt.push_back(0.5 * rho_ * s.tangential_drag_coefficient * kPi * s.diameter_m);
       seg_.can.push_back(s.normal_added_mass_coefficient);
       seg_.cat.push_back(s.tangential_added_mass_coefficient);
+      seg_.ei.push_back(s.bending_stiffness_n_m2);
     }
+    if (s.bending_stiffness_n_m2 > 0.0) bending_ = true;
   }
   const std::size_t n = seg_l0_.size() + 1;
   pm_mass_.assign(n, 0.0);
@@ -112,6 +115,17 @@ CableBlock::CableBlock(std::string name, CableParams p,
     std::unique_ptr<bool[]> fb(new bool[n]);
     for (std::size_t i = 0; i < n; ++i) fb[i] = fr[i] != 0;
     stable_ = cable_stable_step(m, k, c, kb, cb, std::span<const bool>(fb.get(), n));
+    StableStep bend;
+    bend.limit_s = std::numeric_limits<double>::infinity();
+    if (bending_) {
+      // The springs on the same shortest segments (lengths fi l0) as the axial limit.
+      std::vector<double> l(n - 1), kbend(n, 0.0);
+      for (std::size_t j = 0; j + 1 < n; ++j) l[j] = fi * seg_l0_[j];
+      for (std::size_t i = 1; i + 1 < n; ++i)
+        kbend[i] = bending_node_stiffness(l[i - 1], l[i], seg_.ei[i - 1], seg_.ei[i]);
+      bend = cable_bending_stable_step(m, kbend, l, std::span<const bool>(fb.get(), n));
+      if (bend.limit_s < stable_.limit_s) stable_ = bend;
+    }
 
     // The explicit part of the IMEX split keeps weight, buoyancy, fluid inertia, the settling
     // damping (rate c: dt < 2 / c, as above) and the relaxation of the prescribed nodes' states
@@ -122,6 +136,8 @@ CableBlock::CableBlock(std::string name, CableParams p,
         rate > 1.0 / kTrackTime_s
             ? "settling damping " + std::to_string(rate) + " 1/s: dt < 2/rate"
             : "tracking of the prescribed ends, rate " + std::to_string(rate) + " 1/s: dt < 2/rate";
+    // Bending is explicit (not in implicit_derivatives), so its limit holds for IMEX too.
+    if (bend.limit_s < explicit_.limit_s) explicit_ = bend;
   }
 
   top_len_ = declare_state("top_segment_length", 1, "m");
@@ -151,6 +167,12 @@ void CableBlock::resize_workspace() {
         &w_.ay, &w_.az, &w_.pd, &w_.eta, &w_.fx, &w_.fy, &w_.fz, &w_.mass, &w_.adn, &w_.adt})
     v->assign(n, 0.0);
   for (auto* v : {&w_.qx, &w_.qy, &w_.qz, &w_.tension}) v->assign(n - 1, 0.0);
+  // Bending springs of the current interior nodes (after winch events too); node 1's depends on
+  // the top length and is refreshed in compute().
+  w_.kb.assign(bending_ ? n : 0, 0.0);
+  if (bending_)
+    for (std::size_t i = 1; i + 1 < n; ++i)
+      w_.kb[i] = bending_node_stiffness(seg_l0_[i - 1], seg_l0_[i], seg_.ei[i - 1], seg_.ei[i]);
   w_.key = nullptr;
   for (auto* v : {&wi_.x, &wi_.y, &wi_.z, &wi_.vx, &wi_.vy, &wi_.vz, &wi_.eta, &wi_.u, &wi_.v,
                   &wi_.w, &wi_.ax, &wi_.ay, &wi_.az, &wi_.pd, &wi_.fx, &wi_.fy, &wi_.fz})
@@ -276,6 +298,10 @@ void CableBlock::compute(const core::StepContext& c, core::ConstStateView xs) co
     w.fy[j + 1] -= tension * qy;
     w.fz[j + 1] -= tension * qz;
     mass_total += seg_.mu[j] * l0;
+  }
+  if (bending_) {
+    if (n > 2) w.kb[1] = bending_node_stiffness(top_len, seg_l0_[1], seg_.ei[0], seg_.ei[1]);
+    energy += add_bending_forces(w.x, w.y, w.z, w.kb, w.fx, w.fy, w.fz);
   }
 
   double bed_force = 0.0;
@@ -605,7 +631,7 @@ core::EventResult CableBlock::after_step(const core::StepContext& c, core::State
     hauled += seg_.mu[0] * top_len + seg_.mu[1] * (seg_l0_[1] - l_new) + pm_mass_[1];
     erase_node(1);
     for (auto* v : {&seg_l0_, &seg_.ea, &seg_.c_int, &seg_.mu, &seg_.area, &seg_.cdn, &seg_.cdt,
-                    &seg_.can, &seg_.cat, &seg_.nominal})
+                    &seg_.can, &seg_.cat, &seg_.nominal, &seg_.ei})
       v->erase(v->begin());
     for (auto* v : {&pm_mass_, &pm_volume_, &pm_cda_, &pm_ca_}) v->erase(v->begin() + 1);
     seg_l0_[0] = l_new;
@@ -626,7 +652,7 @@ core::EventResult CableBlock::after_step(const core::StepContext& c, core::State
     }
     st.insert(st.begin() + static_cast<long>(kStride), q, q + kStride);
     for (auto* v : {&seg_l0_, &seg_.ea, &seg_.c_int, &seg_.mu, &seg_.area, &seg_.cdn, &seg_.cdt,
-                    &seg_.can, &seg_.cat, &seg_.nominal})
+                    &seg_.can, &seg_.cat, &seg_.nominal, &seg_.ei})
       v->insert(v->begin(), v->front());
     for (auto* v : {&pm_mass_, &pm_volume_, &pm_cda_, &pm_ca_}) v->insert(v->begin() + 1, 0.0);
     seg_l0_[1] = nominal;

@@ -19,7 +19,10 @@
 //   top_pose.position, i.e. the carrying body's reference point; zero moment for a fixed top),
 //   top_tension (N, |top_wrench.force|), node_count, unstretched_length (m), water_entry
 //   (vector3, global), total_mass (kg, nodes still out of the winch), hauled_mass (kg),
-//   seabed_normal_force (N), mechanical_energy (J: kinetic + gravity + strain; no buoyancy).
+//   seabed_normal_force (N), mechanical_energy (J: kinetic + gravity + strain + bending; no
+//   buoyancy).
+// Bending (sections' bending_stiffness > 0; gear/cable_bending.hpp) is in derivatives() only,
+//   i.e. in the explicit part of the IMEX split, and its limit in both step limits.
 #include <limits>
 #include <memory>
 #include <vector>
@@ -90,7 +93,7 @@ class CableBlock final : public core::Block {
 
  private:
   struct Segments {  // per segment, top to bottom
-    std::vector<double> ea, c_int, mu, area, cdn, cdt, can, cat, nominal;
+    std::vector<double> ea, c_int, mu, area, cdn, cdt, can, cat, nominal, ei;
   };
   struct NodeProps {  // tributary halves of the adjacent segments (unstretched)
     double m, vol, cdn, cdt, can, cat, dl, d;
@@ -118,6 +121,7 @@ class CableBlock final : public core::Block {
   StableStep stable_, explicit_;
   std::vector<NodeProps> props_;  // per node, set by resize_workspace
   double initial_mass_ = 0.0;
+  bool bending_ = false;  // some section has EI > 0
 
   core::StateId top_len_, nodes_, hauled_;
   core::InputId pose_in_, twist_in_;
@@ -130,6 +134,7 @@ class CableBlock final : public core::Block {
     std::vector<double> u, v, w, ax, ay, az, pd, eta;  // water at the nodes
     std::vector<double> fx, fy, fz, mass, adn, adt;    // node loads, mass, added-mass terms
     std::vector<double> qx, qy, qz, tension;           // segment unit vectors, tension
+    std::vector<double> kb;  // per node bending spring EI / lbar (bending_ only; [1] per call)
     double t = 0.0;
     const double* key = nullptr;
     double top_fx = 0, top_fy = 0, top_fz = 0, bed_force = 0, energy = 0, mass_total = 0;

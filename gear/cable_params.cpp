@@ -34,6 +34,7 @@ void CableSection::validate(const std::string& key) const {
   non_negative(key + ".cd_tangential", tangential_drag_coefficient);
   non_negative(key + ".ca_normal", normal_added_mass_coefficient);
   non_negative(key + ".ca_tangential", tangential_added_mass_coefficient);
+  non_negative(key + ".bending_stiffness", bending_stiffness_n_m2);
 }
 
 CableSection CableSection::read(const core::ParamReader& r) {
@@ -49,6 +50,7 @@ CableSection CableSection::read(const core::ParamReader& r) {
   s.normal_added_mass_coefficient = r.non_negative("ca_normal", s.normal_added_mass_coefficient);
   s.tangential_added_mass_coefficient =
       r.non_negative("ca_tangential", s.tangential_added_mass_coefficient);
+  s.bending_stiffness_n_m2 = r.non_negative("bending_stiffness", s.bending_stiffness_n_m2);
   return s;
 }
 

@@ -23,6 +23,7 @@ struct CableSection {
   double tangential_drag_coefficient = 0.008;
   double normal_added_mass_coefficient = 1.0;
   double tangential_added_mass_coefficient = 0.0;
+  double bending_stiffness_n_m2 = 0.0;  // EI; 0: no bending (gear/cable_bending.hpp)
 
   void validate(const std::string& key) const;
   static CableSection read(const core::ParamReader& r);

@@ -25,4 +25,16 @@ StableStep cable_stable_step(std::span<const double> m, std::span<const double> 
                              std::span<const double> c, std::span<const double> kb,
                              std::span<const double> cb, std::span<const bool> free);
 
+// The bending limit (gear/cable_bending.hpp): near the straight line node i's spring
+// k_i (1 - cos theta) ~ k_i theta^2 / 2, theta ~ g.w with the lateral offsets w of nodes i-1, i,
+// i+1 and g = (1/la, -(1/la + 1/lb), 1/lb), has the lateral Hessian k_i g g^T. Gershgorin per
+// free node r: omega_r^2 <= sum_i k_i |g_i(r)| |g_i|_1 / m_r. On a uniform line (k = EI / l,
+// m = mu l) this is 16 EI / (mu l^4): omega_max = (4 / l^2) sqrt(EI / mu), the highest mode of
+// the lumped beam, whose stiffness stencil (EI / l^3)(1, -4, 6, -4, 1) has the eigenvalues
+// (EI / l^3)(2 sin(k l / 2))^4 <= 16 EI / l^3 (the Euler-Bernoulli w'''' by central
+// differences); then dt < 2 / omega_max as for the axial chain.
+// m: per node; k: per node (ends ignored); l: per segment (the shortest the winch allows).
+StableStep cable_bending_stable_step(std::span<const double> m, std::span<const double> k,
+                                     std::span<const double> l, std::span<const bool> free);
+
 }  // namespace icesim::gear

@@ -1,6 +1,7 @@
 // icesim bench cable --nodes N [--seconds S] [--method M] [--step DT] [--rtol R] [--atol A]
-// [--dq-band] [--no-reference] Throughput benchmarks of the hot loops, printed as figures (never
-// asserted in tests).
+// [--bending-stiffness EI] [--dq-band] [--no-reference] Throughput benchmarks of the hot loops,
+// printed as figures (never asserted in tests).
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -14,8 +15,10 @@ namespace icesim::tools {
 namespace {
 
 int bench_cable(const std::vector<std::string>& args) {
-  Options opt(args, {"--nodes", "--seconds", "--method", "--step", "--rtol", "--atol"},
-              {"--dq-band", "--no-reference"});
+  Options opt(
+      args,
+      {"--nodes", "--seconds", "--method", "--step", "--rtol", "--atol", "--bending-stiffness"},
+      {"--dq-band", "--no-reference"});
   if (!opt.positional().empty())
     throw UsageError{"unexpected argument '" + opt.positional()[0] + "'"};
   const long segments = opt.integer("--nodes", 100);
@@ -35,6 +38,9 @@ int bench_cable(const std::vector<std::string>& args) {
     throw UsageError{"--rtol: expected 1e-14 to 0.1"};
   if (!(o.absolute_tolerance >= 1e-16 && o.absolute_tolerance <= 1.0))
     throw UsageError{"--atol: expected 1e-16 to 1"};
+  o.bending_stiffness_n_m2 = opt.number("--bending-stiffness", 0.0);
+  if (!(o.bending_stiffness_n_m2 >= 0 && std::isfinite(o.bending_stiffness_n_m2)))
+    throw UsageError{"--bending-stiffness: expected a non-negative EI in N m^2"};
   gear::run_cable_benchmark(static_cast<int>(segments), seconds, std::cout, o);
   return 0;
 }
