@@ -136,8 +136,10 @@ CableBlock::CableBlock(std::string name, CableParams p,
         rate > 1.0 / kTrackTime_s
             ? "settling damping " + std::to_string(rate) + " 1/s: dt < 2/rate"
             : "tracking of the prescribed ends, rate " + std::to_string(rate) + " 1/s: dt < 2/rate";
-    // Bending is explicit (not in implicit_derivatives), so its limit holds for IMEX too.
-    if (bend.limit_s < explicit_.limit_s) explicit_ = bend;
+    // Bending is implicit (see cable_block.hpp): soft enough for a modified Newton iteration in
+    // the stage solver when gamma omega_max <= 0.44 x 0.2 s x omega_max <= 0.9 at the largest
+    // step the explicit part allows (gamma = 0.4358 dt for ARK3(2)4L[2]SA).
+    soft_bending_ = bending_ && bend.omega_max_rad_s * explicit_.limit_s <= 2.0;
   }
 
   top_len_ = declare_state("top_segment_length", 1, "m");
@@ -169,10 +171,10 @@ void CableBlock::resize_workspace() {
   for (auto* v : {&w_.qx, &w_.qy, &w_.qz, &w_.tension}) v->assign(n - 1, 0.0);
   // Bending springs of the current interior nodes (after winch events too); node 1's depends on
   // the top length and is refreshed in compute().
-  w_.kb.assign(bending_ ? n : 0, 0.0);
+  bend_k_.assign(bending_ ? n : 0, 0.0);
   if (bending_)
     for (std::size_t i = 1; i + 1 < n; ++i)
-      w_.kb[i] = bending_node_stiffness(seg_l0_[i - 1], seg_l0_[i], seg_.ei[i - 1], seg_.ei[i]);
+      bend_k_[i] = bending_node_stiffness(seg_l0_[i - 1], seg_l0_[i], seg_.ei[i - 1], seg_.ei[i]);
   w_.key = nullptr;
   for (auto* v : {&wi_.x, &wi_.y, &wi_.z, &wi_.vx, &wi_.vy, &wi_.vz, &wi_.eta, &wi_.u, &wi_.v,
                   &wi_.w, &wi_.ax, &wi_.ay, &wi_.az, &wi_.pd, &wi_.fx, &wi_.fy, &wi_.fz})
@@ -300,8 +302,8 @@ void CableBlock::compute(const core::StepContext& c, core::ConstStateView xs) co
     mass_total += seg_.mu[j] * l0;
   }
   if (bending_) {
-    if (n > 2) w.kb[1] = bending_node_stiffness(top_len, seg_l0_[1], seg_.ei[0], seg_.ei[1]);
-    energy += add_bending_forces(w.x, w.y, w.z, w.kb, w.fx, w.fy, w.fz);
+    if (n > 2) bend_k_[1] = bending_node_stiffness(top_len, seg_l0_[1], seg_.ei[0], seg_.ei[1]);
+    energy += add_bending_forces(w.x, w.y, w.z, bend_k_, w.fx, w.fy, w.fz);
   }
 
   double bed_force = 0.0;
@@ -493,8 +495,8 @@ void CableBlock::load_implicit_nodes(double t, core::ConstStateView xs) const {
 }
 
 void CableBlock::implicit_derivatives(double t, core::ConstStateView xs, core::StateView dx) const {
-  // The stiff part of derivatives(): dx/dt = v, and the axial tension, seabed contact and drag
-  // through the same mass matrix, from the cable's own states (the prescribed nodes' states
+  // The stiff part of derivatives(): dx/dt = v, and the axial tension, bending, seabed contact and
+  // drag through the same mass matrix, from the cable's own states (the prescribed nodes' states
   // track the prescribed motion). Everything else is left to the explicit part.
   const std::size_t n = node_count();
   auto d = dx.all();
@@ -525,6 +527,10 @@ void CableBlock::implicit_derivatives(double t, core::ConstStateView xs, core::S
     w.qx[j] = qx, w.qy[j] = qy, w.qz[j] = qz;
     w.fx[j] += tension * qx, w.fy[j] += tension * qy, w.fz[j] += tension * qz;
     w.fx[j + 1] -= tension * qx, w.fy[j + 1] -= tension * qy, w.fz[j + 1] -= tension * qz;
+  }
+  if (bending_) {  // as in compute(), on the states of the prescribed nodes
+    if (n > 2) bend_k_[1] = bending_node_stiffness(top_len, seg_l0_[1], seg_.ei[0], seg_.ei[1]);
+    add_bending_forces(w.x, w.y, w.z, bend_k_, w.fx, w.fy, w.fz);
   }
   for (std::size_t i = 0; i < n; ++i) {
     const bool prescribed = (i == 0 && p_.top_end != EndKind::kFree) ||

@@ -11,7 +11,7 @@
 //   (kg). A prescribed node's (fixed or attached end) state follows the prescribed motion
 //   through a relaxation (kTrackTime_s); the forces use the prescribed motion itself.
 // IMEX split (Block::implicit_derivatives): the implicit part is dx/dt = v and the axial
-//   tension (elastic + internal damping), seabed contact and drag through the node mass
+//   tension (elastic + internal damping), bending, seabed contact and drag through the node mass
 //   matrix, computed from the cable's own states only; weight, buoyancy, fluid inertia and the
 //   settling damping stay explicit.
 // Inputs (top end attached only): top_pose (pose), top_twist (twist) of the carrying body.
@@ -21,8 +21,13 @@
 //   (vector3, global), total_mass (kg, nodes still out of the winch), hauled_mass (kg),
 //   seabed_normal_force (N), mechanical_energy (J: kinetic + gravity + strain + bending; no
 //   buoyancy).
-// Bending (sections' bending_stiffness > 0; gear/cable_bending.hpp) is in derivatives() only,
-//   i.e. in the explicit part of the IMEX split, and its limit in both step limits.
+// Bending (sections' bending_stiffness > 0; gear/cable_bending.hpp) is in derivatives() and in
+//   the implicit part: explicit bending under the IMEX split (dx/dt = v implicit) grows the
+//   highest bending modes even well inside 2 / omega_max (docs/gear.md). It couples nodes
+//   i-2..i+2, beyond the stage solver's block-tridiagonal Jacobian. Soft bending (its omega_max
+//   at most 2 / the explicit part's step limit) keeps the stage solver, with bending left out
+//   of its Jacobian (a modified Newton iteration, contraction ~ (gamma omega_max)^2 <= 0.8);
+//   stiffer bending uses the framework's difference-quotient band solver (half-bandwidth 18).
 #include <limits>
 #include <memory>
 #include <vector>
@@ -51,15 +56,18 @@ class CableBlock final : public core::Block {
   std::string stable_step_reason() const override { return stable_.reason; }
   bool has_implicit_part() const override { return true; }
   void implicit_derivatives(double t, core::ConstStateView x, core::StateView dx) const override;
-  std::size_t implicit_bandwidth() const override { return kStride + 6; }
+  std::size_t implicit_bandwidth() const override {
+    return provides_implicit_solver() ? kStride + 6 : 3 * kStride;  // bending: nodes i-2..i+2
+  }
   // The stage systems (I - gamma J) z = b of the implicit part, solved by eliminating the
   // velocities: a block-tridiagonal system in the node positions (gear/cable_implicit_solver.cpp).
-  bool provides_implicit_solver() const override { return true; }
+  bool provides_implicit_solver() const override { return !bending_ || soft_bending_; }
   bool implicit_setup(double t, core::ConstStateView x, double gamma) override;
   void implicit_solve(core::StateView b_in_z_out) const override;
   // The Jacobian the stage solver uses, dense over the block's states (row-major), for tests:
   // exact for the axial tension and the seabed; the drag's and the mass matrix's dependence on
-  // the node tangent and submerged share, and the top length's column, are left out.
+  // the node tangent and submerged share, the (soft) bending, and the top length's column, are
+  // left out.
   std::vector<double> implicit_jacobian(double t, core::ConstStateView x) const;
   double explicit_part_step_limit() const override { return explicit_.limit_s; }
   std::string explicit_part_step_reason() const override { return explicit_.reason; }
@@ -121,7 +129,11 @@ class CableBlock final : public core::Block {
   StableStep stable_, explicit_;
   std::vector<NodeProps> props_;  // per node, set by resize_workspace
   double initial_mass_ = 0.0;
-  bool bending_ = false;  // some section has EI > 0
+  bool bending_ = false;       // some section has EI > 0
+  bool soft_bending_ = false;  // bending_ and omega_max <= 2 / explicit_.limit_s (see above)
+  // Per node bending spring EI / lbar (bending_ only); [1] depends on the top length and is set
+  // by each evaluation before use (compute() and implicit_derivatives()).
+  mutable std::vector<double> bend_k_;
 
   core::StateId top_len_, nodes_, hauled_;
   core::InputId pose_in_, twist_in_;
@@ -134,7 +146,6 @@ class CableBlock final : public core::Block {
     std::vector<double> u, v, w, ax, ay, az, pd, eta;  // water at the nodes
     std::vector<double> fx, fy, fz, mass, adn, adt;    // node loads, mass, added-mass terms
     std::vector<double> qx, qy, qz, tension;           // segment unit vectors, tension
-    std::vector<double> kb;  // per node bending spring EI / lbar (bending_ only; [1] per call)
     double t = 0.0;
     const double* key = nullptr;
     double top_fx = 0, top_fy = 0, top_fz = 0, bed_force = 0, energy = 0, mass_total = 0;

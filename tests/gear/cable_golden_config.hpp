@@ -12,7 +12,8 @@
 
 namespace icesim::gear::testing {
 
-inline CableParams golden_params() {
+// ei: the sections' bending stiffness (0 for the recorded values).
+inline CableParams golden_params(double ei = 0.0) {
   CableSection rope;
   rope.segments = 4;
   rope.segment_length_m = 1.5;
@@ -20,6 +21,7 @@ inline CableParams golden_params() {
   rope.diameter_m = 0.016;
   rope.axial_stiffness_n = 2.0e5;
   rope.internal_damping_n_s = 50.0;
+  rope.bending_stiffness_n_m2 = ei;
   CableSection pot = rope;
   pot.segments = 2;
   pot.segment_length_m = 0.6;

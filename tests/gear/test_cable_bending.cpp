@@ -127,7 +127,9 @@ TEST(CableBending, NodeStiffnessIsTheSeriesOfTheHalfSegments) {
   EXPECT_NEAR(bending_node_stiffness(1.0, 2.0, 10.0, 40.0), 1.0 / 0.075, 1e-12);
 }
 
-CableParams pinned_beam(int segments, double length, double mu, double ei, double ea) {
+// prestrain: the ends are length (1 + prestrain) apart.
+CableParams pinned_beam(int segments, double length, double mu, double ei, double ea,
+                        double prestrain = 0.0) {
   CableSection s;
   s.segments = segments;
   s.segment_length_m = length / segments;
@@ -138,58 +140,102 @@ CableParams pinned_beam(int segments, double length, double mu, double ei, doubl
   p.sections = {s};
   p.top_position_m = {0, 0, 0};
   p.bottom_end = EndKind::kFixed;
-  p.bottom_position_m = {length, 0, 0};
+  p.bottom_position_m = {length * (1.0 + prestrain), 0, 0};
   p.gravity_m_s2 = 1e-9;  // must be positive: static sag 5 q L^4 / (384 EI) ~ 1e-12 m
   return p;
 }
 
-TEST(CableBending, PinnedPinnedBeamOscillatesAtTheEulerBernoulliFrequency) {
-  // omega_1 = (pi / L)^2 sqrt(EI / mu) (Euler-Bernoulli, pinned-pinned); the lumped beam's is
-  // (2 sin(pi l / 2L) / l)^2 sqrt(EI / mu), 0.21 % lower at 20 segments. EA / (EI (pi/L)^2) =
-  // 1e4 keeps the line inextensible: the tension of the stretch at A = 1 mm,
-  // EA (pi A / 2L)^2 = 2.5e-3 N, raises omega by T L^2 / (2 pi^2 EI) = 1.3e-4. rk4's phase error
-  // at omega dt = 1e-3 is negligible. The frequency comes from the mid node's zero crossings.
-  const int segs = 20;
-  const double length = 10.0, mu = 1.0, ei = 100.0, ea = 1.0e5, amp = 1e-3;
+struct BeamCase {
+  std::string method;
+  double step_s, periods;
+  int segments;
+  double ei, prestrain, amplitude_m;
+  bool stage_solver;  // expected CableBlock::provides_implicit_solver()
+};
+
+// A pinned-pinned line of L = 10 m, mu = 1 kg/m, EA = 1e5 N, in vacuum, released from
+// w = A sin(pi x / L). Tensioned Euler-Bernoulli beam, EI w'''' - T w'' + mu w_tt = 0: the sine
+// is its first mode with omega_1^2 = (EI q^4 + T q^2) / mu, q = pi / L, T = EA prestrain; the
+// lumped line's is (EI s^4 + T s^2) / mu with s = 2 sin(q l / 2) / l (the stencils
+// (1, -4, 6, -4, 1) / l^4 and (-1, 2, -1) / l^2 on the sine), 0.21 % lower in omega at 20
+// segments. The frequency comes from the mid node's first two zero crossings (interpolated).
+void check_pinned_beam(const BeamCase& c) {
+  const double length = 10.0, mu = 1.0, ea = 1.0e5;
+  const int segs = c.segments;
   core::System sys;
-  sys.add(std::make_unique<CableBlock>("beam", pinned_beam(segs, length, mu, ei, ea), nullptr));
+  const auto& cable = static_cast<const CableBlock&>(sys.add(std::make_unique<CableBlock>(
+      "beam", pinned_beam(segs, length, mu, c.ei, ea, c.prestrain), nullptr)));
   sys.finalize();
+  EXPECT_EQ(cable.provides_implicit_solver(), c.stage_solver);
   std::vector<double> x(sys.state_size());
   sys.initial_state(x);
   for (int i = 1; i < segs; ++i)
-    x[CableBlock::position_index(static_cast<std::size_t>(i), 1)] = amp * std::sin(kPi * i / segs);
-  const double omega_eb = std::pow(kPi / length, 2) * std::sqrt(ei / mu);
-  const double omega_d =
-      std::pow(2.0 * std::sin(0.5 * kPi / segs) / (length / segs), 2) * std::sqrt(ei / mu);
+    x[CableBlock::position_index(static_cast<std::size_t>(i), 1)] =
+        c.amplitude_m * std::sin(kPi * i / segs);
+  const double q = kPi / length, l = length / segs, tension = ea * c.prestrain;
+  const double sd = 2.0 * std::sin(0.5 * q * l) / l;
+  const double omega_eb = std::sqrt((c.ei * std::pow(q, 4) + tension * q * q) / mu);
+  const double omega_d = std::sqrt((c.ei * std::pow(sd, 4) + tension * sd * sd) / mu);
   const double period = 2 * kPi / omega_eb;
+  const bool imex = c.method.rfind("imex", 0) == 0;
   std::string reason;
-  const double limit = sys.stable_step_limit(&reason, false);
-  const double dt = std::fmin(1e-3, 0.5 * limit);
-  const std::size_t mid = CableBlock::position_index(segs / 2, 1);
+  const double limit = sys.stable_step_limit(&reason, imex);
+  const double dt = std::fmin(c.step_s, 0.5 * limit);
+  const std::size_t mid = CableBlock::position_index(static_cast<std::size_t>(segs / 2), 1);
   sys.evaluate_outputs(0.0, x);
   const double e0 = testing::output(sys, 0, "mechanical_energy")[0];
-  // Bending energy of the sine: EI / 2 int w''^2 = EI (pi/L)^4 A^2 L / 4, discretised.
-  EXPECT_NEAR(e0, ei * std::pow(kPi / length, 4) * amp * amp * length / 4, 0.01 * e0);
-  double prev_y = x[mid], prev_t = 0.0, e_dev = 0.0;
+  if (c.prestrain == 0.0) {  // bending energy of the sine: EI / 2 int w''^2 = EI q^4 A^2 L / 4
+    EXPECT_NEAR(e0, c.ei * std::pow(q, 4) * c.amplitude_m * c.amplitude_m * length / 4, 0.01 * e0);
+  }
+  double prev_y = x[mid], prev_t = 0.0, e_dev = 0.0, e_ref = e0;
   std::vector<double> crossings;
-  testing::run_rk4(sys, x, dt, 1.3 * period, [&](double t) {
+  testing::run_fixed(sys, x, c.method, dt, c.periods * period, [&](double t) {
     const double yv = x[mid];
-    if ((prev_y > 0) != (yv > 0)) crossings.push_back(prev_t + dt * prev_y / (prev_y - yv));
+    if ((prev_y > 0) != (yv > 0))
+      crossings.push_back(prev_t + (t - prev_t) * prev_y / (prev_y - yv));
     prev_y = yv;
     prev_t = t;
     e_dev = std::fmax(e_dev, std::abs(testing::output(sys, 0, "mechanical_energy")[0] - e0));
   });
+  // The oscillating part of the energy: with a prestrain the static strain energy dominates.
+  if (c.prestrain > 0.0) e_ref = 0.25 * mu * length * std::pow(omega_d * c.amplitude_m, 2);
   ASSERT_GE(crossings.size(), 2u);
   const double omega = kPi / (crossings[1] - crossings[0]);  // half a period between crossings
   std::printf(
-      "pinned beam: omega %.5f rad/s, Euler-Bernoulli %.5f (%.3f %%), lumped %.5f "
-      "(%.3f %%); energy drift %.2e of %.3e J; dt %.4f s (%s)\n",
-      omega, omega_eb, 100 * (omega / omega_eb - 1), omega_d, 100 * (omega / omega_d - 1),
-      e_dev / e0, e0, dt, reason.c_str());
+      "pinned beam, %s, EI %g, T %g N: omega %.5f rad/s, Euler-Bernoulli %.5f (%.3f %%), lumped "
+      "%.5f (%.3f %%); energy deviation %.2e of %.3e J over %.1f periods; dt %.5f s (%s)\n",
+      c.method.c_str(), c.ei, tension, omega, omega_eb, 100 * (omega / omega_eb - 1), omega_d,
+      100 * (omega / omega_d - 1), e_dev / e_ref, e_ref, c.periods, dt, reason.c_str());
   EXPECT_NEAR(omega, omega_eb, 0.02 * omega_eb);  // the brief's 2 %
-  EXPECT_NEAR(omega, omega_d, 1e-3 * omega_d);    // tension 1.3e-4, crossing interpolation
-  // Energy (kinetic + strain + bending) is conserved by the model; rk4 at dt loses O(dt^4).
-  EXPECT_LT(e_dev, 1e-3 * e0);
+  // 1e-3: the tension of the stretch, EA (q A / 2)^2 (2.5e-3 N at A = 1 mm), raises omega by
+  // T L^2 / (2 pi^2 EI) = 1.3e-4 at EI 100; the methods' phase errors at omega dt <= 5e-2 are
+  // below 1e-4; the crossings are interpolated linearly (1e-6).
+  EXPECT_NEAR(omega, omega_d, 1e-3 * omega_d);
+  // Energy (kinetic + strain + bending) is conserved by the model; the methods lose their
+  // truncation error and (IMEX) the damped axial modes' share.
+  EXPECT_LT(e_dev, 1e-3 * e_ref);
+}
+
+TEST(CableBending, PinnedPinnedBeamOscillatesAtTheEulerBernoulliFrequency) {
+  // rk4 (bending explicit, within 2 / omega_max), no prestrain: EI / (EA / q^2) = 1e-4 keeps
+  // the line inextensible.
+  check_pinned_beam({"rk4", 1e-3, 1.3, 20, 100.0, 0.0, 1e-3, false});
+}
+
+TEST(CableBending, PinnedPinnedBeamWithImexAndStiffBending) {
+  // omega_max 160 rad/s > 2 / 0.2 s: bending through the difference-quotient band solver, at
+  // omega_max dt = 8. With bending explicit under the IMEX split instead, the highest modes
+  // (zig-zags out of the plane, from round-off) grew from 4 periods on even at 0.3 x 2 /
+  // omega_max, so this runs 6 periods. A prestrain of 1e-6 (T = 0.1 N, +0.5 % in omega) keeps
+  // every segment taut: at zero tension segments turning slack and taut make Newton fail.
+  check_pinned_beam({"imex_ark324", 0.05, 6.0, 20, 100.0, 1e-6, 1e-3, false});
+}
+
+TEST(CableBending, PinnedPinnedBeamWithImexAndSoftBending) {
+  // 10 segments of 1 m, EI 1: omega_max = 4 rad/s <= 2 / 0.2 s, so the cable's stage solver
+  // with bending left out of its Jacobian (modified Newton). T = 1e-3 N (prestrain 1e-8, 1 % of
+  // the bending stiffness' share at q), A = 0.1 mm so that the stretch (2.5e-10) stays below it.
+  check_pinned_beam({"imex_ark324", 0.05, 1.3, 10, 1.0, 1e-8, 1e-4, true});
 }
 
 TEST(CableBending, StableStepReportsTheBendingLimitWhenItIsSmaller) {
@@ -204,26 +250,32 @@ TEST(CableBending, StableStepReportsTheBendingLimitWhenItIsSmaller) {
   EXPECT_NEAR(cable.stable_step_limit(), 2.0 / omega, 1e-12);
   EXPECT_NE(cable.stable_step_reason().find("bending"), std::string::npos)
       << cable.stable_step_reason();
-  // Bending stays in the explicit part of the IMEX split, so its limit holds there too.
-  EXPECT_NEAR(cable.explicit_part_step_limit(), 2.0 / omega, 1e-12);
-  EXPECT_NE(cable.explicit_part_step_reason().find("bending"), std::string::npos);
+  // Bending is in the implicit part of the IMEX split: it does not limit the explicit part.
+  EXPECT_NEAR(cable.explicit_part_step_limit(), 2.0 * CableBlock::kTrackTime_s, 1e-12);
+  EXPECT_EQ(cable.explicit_part_step_reason().find("bending"), std::string::npos);
   // A soft EI leaves the axial limit in charge.
   CableBlock soft("s", pinned_beam(20, 10.0, 1.0, 1.0, 1.0e5), nullptr);
   EXPECT_NE(soft.stable_step_reason().find("axial"), std::string::npos);
   EXPECT_NEAR(soft.stable_step_limit(), 2.0 / std::sqrt(4.0 * 1.0e5 / 0.5 / 0.5), 1e-12);
 }
 
-TEST(CableBending, ImexSplitKeepsBendingExplicit) {
-  // implicit_derivatives has no bending: the same line with and without EI has the same implicit
-  // part, while the full derivatives differ.
+TEST(CableBending, ImexSplitPutsBendingInTheImplicitPart) {
+  // The explicit part (derivatives minus implicit part) of a bent line is that of the same line
+  // without EI (to round-off of the bending forces, 1e-12 of the largest acceleration), and for
+  // this stiff bending the framework's band solver replaces the cable's block-tridiagonal one.
   CableParams p = pinned_beam(8, 4.0, 1.0, 50.0, 1.0e5);
   CableParams q = p;
   q.sections[0].bending_stiffness_n_m2 = 0.0;
   core::System a, b;
-  a.add(std::make_unique<CableBlock>("a", p, nullptr));
-  b.add(std::make_unique<CableBlock>("b", q, nullptr));
+  const auto& ca =
+      static_cast<const CableBlock&>(a.add(std::make_unique<CableBlock>("a", p, nullptr)));
+  const auto& cb =
+      static_cast<const CableBlock&>(b.add(std::make_unique<CableBlock>("b", q, nullptr)));
   a.finalize();
   b.finalize();
+  EXPECT_FALSE(ca.provides_implicit_solver());
+  EXPECT_TRUE(cb.provides_implicit_solver());
+  EXPECT_EQ(ca.implicit_bandwidth(), 3 * CableBlock::kStride);  // nodes i-2..i+2
   std::vector<double> x(a.state_size());
   a.initial_state(x);
   for (std::size_t i = 1; i < 8; ++i) x[CableBlock::position_index(i, 2)] = 0.05 * std::sin(i);
@@ -232,8 +284,24 @@ TEST(CableBending, ImexSplitKeepsBendingExplicit) {
   b.evaluate(0.0, 0.0, 0.0, x, fb);
   a.evaluate_implicit(0.0, x, ia);
   b.evaluate_implicit(0.0, x, ib);
-  EXPECT_EQ(ia, ib);
-  EXPECT_NE(fa, fb);
+  double diff = 0.0, bend = 0.0, amax = 0.0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    diff = std::fmax(diff, std::abs((fa[k] - ia[k]) - (fb[k] - ib[k])));
+    bend = std::fmax(bend, std::abs(ia[k] - ib[k]));
+    amax = std::fmax(amax, std::abs(fa[k]));
+  }
+  EXPECT_GT(bend, 1e-3 * amax);  // the bending is there
+  EXPECT_LT(diff, 1e-12 * amax);
+}
+TEST(CableBending, SoftBendingKeepsTheStageSolver) {
+  // omega_max = 16 sqrt(EI / mu) at l = 0.5 m: EI 0.3 gives 8.8 rad/s <= 2 / 0.2 s (the explicit
+  // part's limit), EI 0.5 gives 11.3 rad/s.
+  const CableBlock soft("s", pinned_beam(8, 4.0, 1.0, 0.3, 1.0e5), nullptr);
+  const CableBlock stiff("t", pinned_beam(8, 4.0, 1.0, 0.5, 1.0e5), nullptr);
+  EXPECT_TRUE(soft.provides_implicit_solver());
+  EXPECT_EQ(soft.implicit_bandwidth(), CableBlock::kStride + 6);
+  EXPECT_FALSE(stiff.provides_implicit_solver());
+  EXPECT_EQ(stiff.implicit_bandwidth(), 3 * CableBlock::kStride);
 }
 
 TEST(CableBending, WinchRemovalKeepsTheSpringsOnTheRightNodes) {
@@ -381,13 +449,17 @@ TEST(CableBending, ZeroStiffnessGivesBitwiseTheResultsOfMain) {
   for (std::size_t i = 0; i < y.size(); ++i)
     EXPECT_EQ(std::memcmp(&y[i], &kGoldenOutputs[i], sizeof(double)), 0)
         << i << ": " << y[i] << " vs " << kGoldenOutputs[i];
-  // The same line with bending does differ (so the comparison can fail).
-  CableParams p = testing::golden_params();
-  for (auto& s : p.sections) s.bending_stiffness_n_m2 = 20.0;
-  auto bent = testing::golden_system(p);
+}
+
+TEST(CableBending, BendingChangesTheGoldenDerivatives) {
+  // The golden line with bending does differ (so the comparison above can fail).
+  auto bent = testing::golden_system(testing::golden_params(20.0));
+  const std::vector<double> x = testing::golden_state(*bent);
   std::vector<double> db(x.size());
   bent->evaluate(0.3, 0.3, 0.0, x, db);
-  EXPECT_NE(db, dx);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < db.size(); ++i) differ += db[i] != kGoldenDerivatives[i];
+  EXPECT_GT(differ, 10u);
 }
 
 TEST(CableBending, NegativeStiffnessNamesTheKey) {
