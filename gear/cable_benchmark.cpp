@@ -162,7 +162,10 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
   if (s.imex())
     out << "newton iterations per step: " << r.newton_per_step << " (" << r.linear_setups
         << " Jacobian setups, " << r.newton_failures << " convergence failures, "
-        << (s.block_stage_solvers ? "block stage solvers" : "difference-quotient band") << ")\n";
+        << (s.block_stage_solvers && sys.block(0).provides_implicit_solver()
+                ? "block stage solvers"
+                : "difference-quotient band")
+        << ")\n";
   if (options.reference) {
     core::IntegratorSettings sr = s;
     sr.step_s = s.step_s / 8;
