@@ -304,11 +304,12 @@ TEST(CableBending, SoftBendingKeepsTheStageSolver) {
   EXPECT_EQ(stiff.implicit_bandwidth(), 3 * CableBlock::kStride);
 }
 
-TEST(CableBending, WinchRemovalKeepsTheSpringsOnTheRightNodes) {
-  // Haul a bent two-section line (rope EI 5, pot EI 80) through node removals, then rebuild
-  // a fresh line with the remaining segments (the top one at the winch's current length) and the
-  // same node states: the node accelerations must agree to round-off (1e-12 relative), so the
-  // springs, their lengths and the harmonic joint follow the removed nodes.
+// Haul in (speed > 0) or pay out (speed < 0) a bent two-section line (rope EI 5, pot EI 80)
+// for 3.2 s, through node removals or insertions, then rebuild a fresh line with the remaining
+// segments (the top one at the winch's current length) and the same node states: the node
+// accelerations must agree to round-off (1e-12 relative), so the springs, their lengths and the
+// harmonic joint follow the removed or inserted nodes.
+void check_winch_with_bending(double speed_m_s) {
   CableSection rope;
   rope.segments = 8;
   rope.segment_length_m = 1.0;
@@ -325,7 +326,7 @@ TEST(CableBending, WinchRemovalKeepsTheSpringsOnTheRightNodes) {
   p.top_position_m = {0, 0, 0};
   p.bottom_position_m = {0, 0, -9.5};
   p.winch.enabled = true;
-  p.winch.speed_m_s = 1.0;
+  p.winch.speed_m_s = speed_m_s;
   core::System sys;
   sys.add(std::make_unique<CableBlock>("line", p, nullptr));
   sys.finalize();
@@ -338,15 +339,15 @@ TEST(CableBending, WinchRemovalKeepsTheSpringsOnTheRightNodes) {
   testing::run_rk4(sys, x, dt, 3.2, [&](double t) { t_end = t; });
   const auto& line = static_cast<const CableBlock&>(sys.block(0));
   const std::size_t n = line.node_count();
-  const std::size_t removed = 12 - n;
-  ASSERT_GE(removed, 2u);  // about one per metre hauled
-  ASSERT_LE(removed, 6u);
+  const int changed = static_cast<int>(n) - 12;  // nodes inserted (> 0) or removed (< 0)
+  ASSERT_GE(std::abs(changed), 2);               // about one per metre
+  ASSERT_LE(std::abs(changed), 6);
   const double top_len = x[0];
   CableSection top = rope;
   top.segments = 1;
   top.segment_length_m = top_len;
   CableSection rest = rope;
-  rest.segments = 8 - static_cast<int>(removed) - 1;
+  rest.segments = 8 + changed - 1;
   CableParams f = p;
   f.winch = WinchParams{};
   f.sections = {top, rest, pot};
@@ -365,11 +366,15 @@ TEST(CableBending, WinchRemovalKeepsTheSpringsOnTheRightNodes) {
       amax = std::fmax(amax, std::abs(d1[j]));
     }
   std::printf(
-      "winch with bending: %zu nodes after hauling, max acceleration difference %.2e of "
+      "winch with bending, speed %g m/s: %zu nodes (%+d), max acceleration difference %.2e of "
       "%.3f m/s^2\n",
-      n, err, amax);
+      speed_m_s, n, changed, err, amax);
   EXPECT_LT(err, 1e-12 * amax);
 }
+
+TEST(CableBending, WinchRemovalKeepsTheSpringsOnTheRightNodes) { check_winch_with_bending(1.0); }
+
+TEST(CableBending, WinchInsertionKeepsTheSpringsOnTheRightNodes) { check_winch_with_bending(-1.0); }
 
 // Recorded from main (79d9421, before bending) with printf("%a"): the golden configuration's
 // derivatives at t = 0.3 s and its outputs.
