@@ -37,9 +37,12 @@ struct CableBenchmarkOptions {
   bool reference = true;            // also run the 1/8-step reference (not timed)
   bool block_stage_solvers = true;  // false: DQ band fallback for the Newton systems
   // IMEX: the Newton iteration's tolerances (core::IntegratorSettings); the reference always
-  // uses relative 1e-9, absolute 1e-11.
-  double relative_tolerance = 1e-6;
-  double absolute_tolerance = 1e-9;
+  // uses relative 1e-9, absolute 1e-11. 1e-4 / 1e-6 (1 um on the node positions) converges the
+  // stage solves well below the step's own error: at N = 100 the tension RMS error against the
+  // reference is 2.4e-4 with them and 3.0e-4 with 1e-6 / 1e-9, for 7.4 instead of 10.3 Newton
+  // iterations per step (docs/gear.md).
+  double relative_tolerance = 1e-4;
+  double absolute_tolerance = 1e-6;
   double bending_stiffness_n_m2 = 0.0;  // EI of the rope (0: none, the default line)
 };
 inline constexpr double kSampleInterval_s = 0.1;

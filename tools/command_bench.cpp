@@ -32,8 +32,8 @@ int bench_cable(const std::vector<std::string>& args) {
   o.step_s = step;
   o.reference = !opt.flag("--no-reference");
   o.block_stage_solvers = !opt.flag("--dq-band");
-  o.relative_tolerance = opt.number("--rtol", 1e-6);
-  o.absolute_tolerance = opt.number("--atol", 1e-9);
+  o.relative_tolerance = opt.number("--rtol", 1e-4);
+  o.absolute_tolerance = opt.number("--atol", 1e-6);
   if (!(o.relative_tolerance >= 1e-14 && o.relative_tolerance <= 0.1))
     throw UsageError{"--rtol: expected 1e-14 to 0.1"};
   if (!(o.absolute_tolerance >= 1e-16 && o.absolute_tolerance <= 1.0))
