@@ -1,7 +1,5 @@
 #include "ice/active_region.hpp"
 
-#include <cmath>
-
 namespace icesim::ice {
 
 ActiveRegion read_active_region(const core::ParamReader& r) {
@@ -23,15 +21,12 @@ ActiveRegion read_active_region(const core::ParamReader& r) {
 
 void select_active_floes(const ActiveRegion& region, const core::Pose& vessel,
                          std::span<const double> positions_xyz, std::vector<std::uint32_t>& ids) {
-  const double psi = horizontal_yaw_rad(vessel.orientation.normalized());
-  const double c = std::cos(psi), s = std::sin(psi);
-  const double x0 = vessel.position.x(), y0 = vessel.position.y();
+  const VesselHorizontalFrame frame(vessel);
   ids.clear();
   for (std::size_t i = 0; 3 * i + 2 < positions_xyz.size(); ++i) {
-    // Global -> vessel horizontal frame, as count_floes_in_regions.
-    const double dx = positions_xyz[3 * i] - x0, dy = positions_xyz[3 * i + 1] - y0;
-    if (region.box.contains(c * dx + s * dy, -s * dx + c * dy))
-      ids.push_back(static_cast<std::uint32_t>(i));
+    double xb = 0.0, yb = 0.0;
+    frame.to_vessel(positions_xyz[3 * i], positions_xyz[3 * i + 1], xb, yb);
+    if (region.box.contains(xb, yb)) ids.push_back(static_cast<std::uint32_t>(i));
   }
 }
 

@@ -42,16 +42,20 @@ double horizontal_yaw_rad(const core::Quat& q) {
   return std::atan2(ex.y(), ex.x());
 }
 
+VesselHorizontalFrame::VesselHorizontalFrame(const core::Pose& vessel)
+    : x0_(vessel.position.x()), y0_(vessel.position.y()) {
+  const double psi = horizontal_yaw_rad(vessel.orientation.normalized());
+  c_ = std::cos(psi);
+  s_ = std::sin(psi);
+}
+
 void count_floes_in_regions(std::span<const DetectionRegion> regions, const core::Pose& vessel,
                             std::span<const double> positions_xyz, std::span<double> counts) {
-  const double psi = horizontal_yaw_rad(vessel.orientation.normalized());
-  const double c = std::cos(psi), s = std::sin(psi);
-  const double x0 = vessel.position.x(), y0 = vessel.position.y();
+  const VesselHorizontalFrame frame(vessel);
   for (double& n : counts) n = 0.0;
   for (std::size_t i = 0; 3 * i + 2 < positions_xyz.size(); ++i) {
-    // Global -> vessel horizontal frame: rotate the offset by -psi.
-    const double dx = positions_xyz[3 * i] - x0, dy = positions_xyz[3 * i + 1] - y0;
-    const double xb = c * dx + s * dy, yb = -s * dx + c * dy;
+    double xb = 0.0, yb = 0.0;
+    frame.to_vessel(positions_xyz[3 * i], positions_xyz[3 * i + 1], xb, yb);
     for (std::size_t k = 0; k < regions.size(); ++k)
       if (regions[k].contains(xb, yb)) counts[k] += 1.0;
   }

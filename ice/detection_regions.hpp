@@ -40,4 +40,20 @@ void count_floes_in_regions(std::span<const DetectionRegion> regions, const core
 // horizontal plane.
 double horizontal_yaw_rad(const core::Quat& q);
 
+// Global horizontal positions -> the vessel's horizontal frame, by its position and yaw only
+// (roll and pitch do not move a region on the sea surface).
+class VesselHorizontalFrame {
+ public:
+  explicit VesselHorizontalFrame(const core::Pose& vessel);
+  // (x, y) in the vessel frame of the global horizontal point (gx, gy).
+  void to_vessel(double gx, double gy, double& x, double& y) const {
+    const double dx = gx - x0_, dy = gy - y0_;
+    x = c_ * dx + s_ * dy;  // rotate the offset by -psi
+    y = -s_ * dx + c_ * dy;
+  }
+
+ private:
+  double c_, s_, x0_, y0_;
+};
+
 }  // namespace icesim::ice

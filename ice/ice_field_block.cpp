@@ -204,7 +204,7 @@ void IceFieldBlock::outputs(const core::StepContext& c, core::ConstStateView x,
   const auto v = x[velocity_];
   double sum = 0.0, mx = 0.0, ke = 0.0;
   for (std::size_t k = 0; k < na; ++k) {
-    const std::size_t i = p_.active.enabled ? active_ids_[k] : k;
+    const std::size_t i = active_floe(k);
     const double s = vec_at(v, i).norm();
     sum += s;
     mx = std::max(mx, s);
@@ -232,7 +232,7 @@ void IceFieldBlock::fill_contact_state(core::ConstStateView x) const {
   const auto pos = x[position_], q = x[orientation_], v = x[velocity_], w = x[angular_velocity_];
   // Only the active floes: the pipeline reads no other.
   for (std::size_t k = 0; k < active_floe_count(); ++k) {
-    const std::size_t i = p_.active.enabled ? active_ids_[k] : k;
+    const std::size_t i = active_floe(k);
     const core::Quat qi =
         core::Quat(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]).normalized();
     // The pipeline works in the global frame; the states hold body-frame velocities.
@@ -271,7 +271,7 @@ void IceFieldBlock::compute_contact_forces(const core::StepContext& c,
   contact_->evaluate(floes, hull_pose_, hull_twist_, c.time() - c.step_start(), contact_out_);
   const auto q = x[orientation_];
   for (std::size_t k = 0; k < active_floe_count(); ++k) {
-    const std::size_t i = p_.active.enabled ? active_ids_[k] : k;
+    const std::size_t i = active_floe(k);
     const core::Quat qi =
         core::Quat(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]).normalized();
     // derivatives() works in the body frame.
@@ -302,7 +302,9 @@ core::EventResult IceFieldBlock::after_step(const core::StepContext& c, core::St
       active_update_index_ = k;
       // A new selection changes the right-hand side: restart the integrator (no stale stages).
       r.state_changed = select_active(c.input_pose(hull_pose_in_), x[position_]);
-      for (const std::uint32_t i : entered_ids_) enter_with_the_water(c.time(), i, x);
+      for (const std::uint32_t i : entered_ids_)
+        set_moving_with_the_water(c.time(), i, x[position_], x[orientation_], x[velocity_],
+                                  x[angular_velocity_]);
     }
   }
   if (p_.stop_regions.empty() || c.time() < p_.stop_after_s) return r;
@@ -312,11 +314,6 @@ core::EventResult IceFieldBlock::after_step(const core::StepContext& c, core::St
   r.stop = true;
   r.message = "no floe left in the stop_when_empty regions: the field has passed";
   return r;
-}
-
-void IceFieldBlock::enter_with_the_water(double t, std::size_t i, core::StateBuffer& x) const {
-  set_moving_with_the_water(t, i, x[position_], x[orientation_], x[velocity_],
-                            x[angular_velocity_]);
 }
 
 void IceFieldBlock::set_moving_with_the_water(double t, std::size_t i, std::span<double> pos,

@@ -89,6 +89,8 @@ class IceFieldBlock final : public core::Block {
     return p_.active.enabled ? active_ids_.size() : floe_count();
   }
   bool is_active(std::size_t i) const { return !p_.active.enabled || is_active_[i] != 0; }
+  // Id of the k-th active floe (k < active_floe_count()).
+  std::size_t active_floe(std::size_t k) const { return p_.active.enabled ? active_ids_[k] : k; }
 
   core::StateId position_id() const { return position_; }
   core::StateId orientation_id() const { return orientation_; }
@@ -145,7 +147,6 @@ class IceFieldBlock final : public core::Block {
   mutable bool active_selected_ = false;
   // A floe that enters the region starts moving with the water (see after_step); with
   // start_with_the_water every floe does so at t = 0.
-  void enter_with_the_water(double t, std::size_t i, core::StateBuffer& x) const;
   void set_moving_with_the_water(double t, std::size_t i, std::span<double> pos,
                                  std::span<double> q, std::span<double> v,
                                  std::span<double> w) const;
