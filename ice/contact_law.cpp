@@ -49,6 +49,37 @@ Vec3 rotate_into_tangent_plane(const Vec3& f, const Vec3& normal) {
   return t * (f.norm() / tn);
 }
 
+double no_attraction_restitution(double zeta) {
+  if (!(zeta > 0.0)) return 1.0;
+  if (zeta >= 1.0) return kMinLinearRestitution;
+  const double s = std::sqrt(1.0 - zeta * zeta);
+  return std::exp(-(zeta / s) *
+                  (std::numbers::pi - std::atan2(2.0 * zeta * s, 1.0 - 2.0 * zeta * zeta)));
+}
+
+double damping_ratio_for_restitution(double e) {
+  if (e >= 1.0) return 0.0;
+  double lo = 0.0, hi = 1.0;  // e(zeta) falls monotonically on [0, 1]
+  while (hi - lo > 1e-14) {
+    const double mid = 0.5 * (lo + hi);
+    (no_attraction_restitution(mid) > e ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+void ViscoelasticPlasticParams::set_restitution(double e) {
+  restitution = e;
+  damping_ratio = e >= kMinLinearRestitution ? damping_ratio_for_restitution(e) : 1.0;
+}
+
+double ViscoelasticPlasticParams::normal_damping_for(double effective_mass_kg) const {
+  if (restitution > 0.0) {
+    // zeta = c / (2 sqrt(k m_eff)), the same for every pair
+    return 2.0 * damping_ratio * std::sqrt(normal_stiffness_n_m * effective_mass_kg);
+  }
+  return normal_damping_n_s_m;
+}
+
 void ViscoelasticPlasticParams::validate(const std::string& key) const {
   require(normal_stiffness_n_m > 0.0, key + ".normal_stiffness", "a positive number",
           normal_stiffness_n_m);
@@ -59,6 +90,11 @@ void ViscoelasticPlasticParams::validate(const std::string& key) const {
   require(tangential_stiffness_n_m >= 0.0, key + ".tangential_stiffness", "a number >= 0",
           tangential_stiffness_n_m);
   require(friction >= 0.0, key + ".friction", "a number >= 0", friction);
+  require(restitution == 0.0 || (restitution >= kMinLinearRestitution && restitution <= 1.0),
+          key + ".restitution",
+          "a number in [0.1354, 1] (exp(-2), critical damping, is the least a linear dashpot that "
+          "never attracts gives)",
+          restitution);
 }
 
 void HertzMindlinParams::validate(const std::string& key) const {
@@ -111,7 +147,7 @@ ContactForce ViscoelasticPlasticLaw::evaluate(const ContactKinematics& k,
   if (!(k.depth_m > 0.0)) return out;
   const double approach = -k.normal.dot(k.relative_velocity_m_s);
   const double kn = k.stiffness_share * params.normal_stiffness_n_m;
-  const double cn = k.stiffness_share * params.normal_damping_n_s_m;
+  const double cn = k.stiffness_share * params.normal_damping_for(k.effective_mass_kg);
   const double cap = params.compressive_strength_pa * k.area_m2;  // |Fn| <= s_c A_c (Hopkins)
   // Fn = k_ns (d - d_p) - k_nv v_n (Hopkins; v_n the separation rate, = -approach here)
   const double trial = kn * (k.depth_m - h.plastic_overlap_m) + cn * approach;

@@ -46,15 +46,36 @@ struct ContactForce {
   ContactHistoryState next;  // history to commit if this evaluation belongs to an accepted step
 };
 
-// Hopkins' viscoelastic-plastic law (REFERENCES.md 4).
+// Hopkins' viscoelastic-plastic law (REFERENCES.md 4). The normal dashpot is either one k_nv for
+// every pair (normal_damping_n_s_m) or, when a restitution is set, the same damping ratio for every
+// pair, k_nv = 2 zeta sqrt(k_ns m_eff): with one fixed k_nv a pair of 20 m floes is ten times less
+// damped than a pair of 5 m floes and gives back almost all the elastic energy it stored at the
+// plastic cap (docs/contact.md, "Damping by restitution").
 struct ViscoelasticPlasticParams {
   double normal_stiffness_n_m = 1e7;      // k_ns
-  double normal_damping_n_s_m = 1e5;      // k_nv
+  double normal_damping_n_s_m = 1e5;      // k_nv, used while restitution == 0
   double compressive_strength_pa = 2e6;   // s_c
   double tangential_stiffness_n_m = 5e6;  // k_ts
   double friction = 0.3;                  // mu
+  double restitution = 0.0;               // e of a head-on impact; 0: the fixed k_nv above
+  double damping_ratio = 0.0;             // zeta that gives e (set_restitution), else unused
+  // Sets restitution and the damping ratio whose no-attraction head-on restitution it is.
+  void set_restitution(double e);
+  // The dashpot of a pair with effective mass m_eff (before the stiffness share).
+  double normal_damping_for(double effective_mass_kg) const;
   void validate(const std::string& key = "contact") const;
 };
+
+// Head-on restitution of a linear spring-dashpot that never attracts, at damping ratio zeta < 1:
+// the contact ends when k d + c d' = 0, before the overlap closes (Schwager & Poeschel 2007, Phys.
+// Rev. E 75:051304, the "no-attraction" case):
+//   e = exp(-(zeta / sqrt(1 - zeta^2)) (pi - atan2(2 zeta sqrt(1 - zeta^2), 1 - 2 zeta^2))).
+// It falls from 1 at zeta = 0 to exp(-2) at critical damping.
+double no_attraction_restitution(double damping_ratio);
+// Its inverse on [exp(-2), 1] (bisection to 1e-14).
+double damping_ratio_for_restitution(double restitution);
+// The smallest restitution an underdamped no-attraction dashpot can give: exp(-2).
+inline constexpr double kMinLinearRestitution = 0.1353352832366127;
 
 // Hertz-Mindlin no-slip (REFERENCES.md 4; the EDEM formulation).
 struct HertzMindlinParams {

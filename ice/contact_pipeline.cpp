@@ -556,12 +556,13 @@ double ContactPipeline::stable_step_s(std::string* reason) const {
   const double r_min = *std::min_element(radius_m_.begin(), radius_m_.end());
   // Hertz stiffness grows with depth: evaluate it at 1 % of the smallest floe radius.
   const double d_ref = 0.01 * r_min;
-  auto damping = [](const ContactLaw& law) {
+  auto damping = [](const ContactLaw& law, double effective_mass_kg) {
     const auto* vep = std::get_if<ViscoelasticPlasticLaw>(&law);
-    return vep != nullptr ? vep->params.normal_damping_n_s_m : 0.0;
+    return vep != nullptr ? vep->params.normal_damping_for(effective_mass_kg) : 0.0;
   };
   const double k_ii = max_normal_stiffness_n_m(settings_.ice_ice, 0.5 * r_min, d_ref);
-  double dt = stable_time_step_s(k_ii, m, damping(settings_.ice_ice), settings_.stable_step);
+  double dt =
+      stable_time_step_s(k_ii, m, damping(settings_.ice_ice, 0.5 * m), settings_.stable_step);
   std::ostringstream why;
   why << "ice-ice contact (" << law_name(settings_.ice_ice) << ", stiffness " << k_ii
       << " N/m) on the lightest floe (" << m << " kg, floe " << lightest << ")";
@@ -569,7 +570,7 @@ double ContactPipeline::stable_step_s(std::string* reason) const {
     // Against the immovable hull the effective mass is the floe's own (not half of it).
     const double k_ih = max_normal_stiffness_n_m(settings_.ice_hull, r_min, d_ref);
     const double dt_h = settings_.stable_step.safety_factor *
-                        critical_time_step_s(k_ih, m, damping(settings_.ice_hull));
+                        critical_time_step_s(k_ih, m, damping(settings_.ice_hull, m));
     if (dt_h < dt) {
       dt = dt_h;
       why.str("");

@@ -54,7 +54,14 @@ ContactLaw read_contact_law(const core::ParamReader& r) {
   if (law == "viscoelastic_plastic") {
     ViscoelasticPlasticParams p;
     p.normal_stiffness_n_m = r.positive("normal_stiffness", p.normal_stiffness_n_m);
-    p.normal_damping_n_s_m = r.non_negative("normal_damping", p.normal_damping_n_s_m);
+    // One dashpot for every pair (normal_damping) or one damping ratio (restitution).
+    r.require(!(r.has("restitution") && r.has("normal_damping")), "restitution",
+              "either restitution or normal_damping, not both");
+    if (r.has("restitution")) {
+      p.set_restitution(r.in_range("restitution", kMinLinearRestitution, 1.0));
+    } else {
+      p.normal_damping_n_s_m = r.non_negative("normal_damping", p.normal_damping_n_s_m);
+    }
     p.compressive_strength_pa = r.positive("compressive_strength", p.compressive_strength_pa);
     p.tangential_stiffness_n_m = r.non_negative("tangential_stiffness", p.tangential_stiffness_n_m);
     p.friction = r.non_negative("friction", p.friction);

@@ -74,9 +74,9 @@ blocks:
     record_states: false      # 13 values per floe at 50 Hz would be ~0.7 GB; the loads are kept
     contact:
       safety_factor: 0.35  # of 2/omega: heun with contact damping is stable there (docs/contact.md)
-      ice_ice: {law: viscoelastic_plastic, normal_stiffness: 1.0e7, normal_damping: 2.0e5,
+      ice_ice: {law: viscoelastic_plastic, normal_stiffness: 1.0e7, restitution: 0.4,
                 compressive_strength: 2.0e6, tangential_stiffness: 5.0e6, friction: 0.3}
-      ice_hull: {law: viscoelastic_plastic, normal_stiffness: 1.0e7, normal_damping: 2.0e5,
+      ice_hull: {law: viscoelastic_plastic, normal_stiffness: 1.0e7, restitution: 0.4,
                  compressive_strength: 2.0e6, tangential_stiffness: 5.0e6, friction: 0.1}
     hull: {mesh: vessels/crab_vessel/hull.stl}
     regions:

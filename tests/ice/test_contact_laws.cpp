@@ -117,6 +117,96 @@ TEST(ViscoelasticPlastic, HeadOnRestitutionMatchesAnalyticLinearSpringDashpot) {
   }
 }
 
+// With a restitution instead of one fixed dashpot, every pair gets the damping ratio whose
+// no-attraction restitution is e: a head-on impact returns e for light and heavy pairs alike
+// (effective masses 750 kg and 9.1e5 kg, 1200x apart). Same RK4 band as above.
+TEST(ViscoelasticPlastic, RestitutionIsTheSameForLightAndHeavyPairs) {
+  for (double e : {0.2, 0.4, 0.8}) {
+    ViscoelasticPlasticLaw law;
+    law.params.normal_stiffness_n_m = 1e6;
+    law.params.compressive_strength_pa = 1e9;
+    law.params.set_restitution(e);
+    law.params.validate();
+    EXPECT_NEAR(no_attraction_restitution(law.params.damping_ratio), e, 1e-12);
+    for (const auto& [m1, m2] : {std::pair{1000.0, 3000.0}, std::pair{1e6, 1e7}}) {
+      const double meff = m1 * m2 / (m1 + m2);
+      const double t_contact = kPi / std::sqrt(1e6 / meff);
+      const Collision c = collide(law, m1, m2, 1.0, -0.5, t_contact / 20000.0);
+      EXPECT_NEAR(c.restitution, e, 1e-4) << "e " << e << ", m_eff " << meff;
+      EXPECT_LT(c.momentum_error, 1e-12);
+      std::printf("[ measured ] e %.2f, m_eff %.3g kg: e_sim %.6f\n", e, meff, c.restitution);
+    }
+  }
+  // A fixed dashpot tuned to e = 0.4 for the light pair leaves the heavy pair nearly elastic.
+  ViscoelasticPlasticLaw fixed;
+  fixed.params.normal_stiffness_n_m = 1e6;
+  fixed.params.compressive_strength_pa = 1e9;
+  fixed.params.normal_damping_n_s_m =
+      2.0 * damping_ratio_for_restitution(0.4) * std::sqrt(1e6 * 750.0);
+  const double heavy_meff = 1e6 * 1e7 / 1.1e7;
+  const Collision heavy =
+      collide(fixed, 1e6, 1e7, 1.0, -0.5, kPi / std::sqrt(1e6 / heavy_meff) / 20000.0);
+  EXPECT_GT(heavy.restitution, 0.95);
+}
+
+// A heavy floe held at the plastic cap against a wall and then let go (the crab sweep's thrown
+// floes, docs/contact.md): it leaves with the speed of a damped oscillator released from rest at
+// the elastic overlap x0 = cap / k, which for a given damping ratio is a fixed fraction of
+// x0 sqrt(k / m). Exact: x = x0 e^{-zeta w t} (cos w_d t + zeta / sqrt(1 - zeta^2) sin w_d t); the
+// contact ends at the first t with k x + c x' = 0 (no attraction). With a fixed dashpot the
+// heavier floe would keep more of the stored energy; with a restitution both keep the same share.
+TEST(ViscoelasticPlastic, ReleaseFromTheCapReturnsAFixedShareOfTheStoredEnergyPerRestitution) {
+  const double k = 1e7, sc = 2e6, area = 20.0, cap = sc * area, x0 = cap / k;  // 4 m (a 20 m face)
+  ViscoelasticPlasticLaw law;
+  law.params.normal_stiffness_n_m = k;
+  law.params.compressive_strength_pa = sc;
+  law.params.set_restitution(0.4);
+  const double zeta = law.params.damping_ratio;
+  // Exact release speed, in units of x0 w_n: bisection on g(t) = x + (2 zeta / w_n) x' (w_n = 1).
+  const double wd = std::sqrt(1.0 - zeta * zeta);
+  const auto x = [&](double t) {
+    return std::exp(-zeta * t) * (std::cos(wd * t) + zeta / wd * std::sin(wd * t));
+  };
+  const auto xdot = [&](double t) { return -std::exp(-zeta * t) / wd * std::sin(wd * t); };
+  double lo = 1e-9, hi = kPi / wd;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (x(mid) + 2.0 * zeta * xdot(mid) > 0.0 ? lo : hi) = mid;
+  }
+  const double exact_share = xdot(lo) * xdot(lo);  // m v^2 / (k x0^2)
+  for (double m : {3.0e4, 2.8e5}) {                // a 10 m and a 20 m floe
+    // RK4 from rest at the elastic overlap, past the cap: the history says d_p = d - x0.
+    ContactHistoryState h;
+    const double d_total = 6.0;
+    h.plastic_overlap_m = d_total - x0;
+    const double dt = 2.0 * kPi / std::sqrt(k / m) / 20000.0;
+    double d = d_total, v = 0.0;  // v: rate of growth of the overlap
+    const auto acc = [&](double dd, double vv) {
+      ContactKinematics kin;
+      kin.depth_m = dd;
+      kin.area_m2 = area;
+      kin.relative_velocity_m_s = Vec3(-vv, 0, 0);  // approach = -n.(v_B - v_A) = vv
+      kin.effective_mass_kg = m;
+      return -law.evaluate(kin, h).normal_force_n / m;
+    };
+    for (int i = 0; i < 100000 && d > h.plastic_overlap_m; ++i) {
+      const double a1 = acc(d, v);
+      if (i > 0 && a1 == 0.0) break;  // released
+      const double a2 = acc(d + 0.5 * dt * v, v + 0.5 * dt * a1);
+      const double a3 = acc(d + 0.5 * dt * (v + 0.5 * dt * a1), v + 0.5 * dt * a2);
+      const double a4 = acc(d + dt * (v + 0.5 * dt * a2), v + dt * a3);
+      d += dt * (v + dt * (a1 + a2 + a3) / 6.0);
+      v += dt * (a1 + 2.0 * a2 + 2.0 * a3 + a4) / 6.0;
+    }
+    const double share = m * v * v / (k * x0 * x0);
+    // The release instant falls inside a step: an O(dt / period) = 5e-5 error in the share.
+    EXPECT_NEAR(share, exact_share, 1e-3) << "m " << m;
+    std::printf("[ measured ] m %.3g kg: released at %.3f m/s, energy share %.5f (exact %.5f)\n", m,
+                -v, share, exact_share);
+  }
+  EXPECT_LT(exact_share, 0.5);  // e = 0.4 dissipates more than half of the stored energy
+}
+
 TEST(ViscoelasticPlastic, UndampedContactIsElastic) {
   ViscoelasticPlasticLaw law;
   law.params.normal_damping_n_s_m = 0.0;
@@ -386,6 +476,21 @@ TEST(Params, ValidateNamesTheKey) {
   HystereticLinearParams y;
   y.restitution = 1.5;
   EXPECT_THROW(y.validate(), core::InputError);
+  ViscoelasticPlasticParams v;
+  v.set_restitution(0.1);  // below exp(-2): no underdamped dashpot gives it
+  EXPECT_THROW(v.validate("contact.ice_ice"), core::InputError);
+}
+
+TEST(Params, RestitutionInvertsTheNoAttractionFormula) {
+  // The library's e(zeta) against this file's independent atan form (valid below 1/sqrt(2)), and
+  // the inverse.
+  for (double zeta : {0.05, 0.3, 0.6}) {
+    const double e = restitution_no_tension(zeta);
+    EXPECT_NEAR(no_attraction_restitution(zeta), e, 1e-14);
+    EXPECT_NEAR(damping_ratio_for_restitution(e), zeta, 1e-12);
+  }
+  EXPECT_NEAR(no_attraction_restitution(1.0 - 1e-12), kMinLinearRestitution, 1e-5);
+  EXPECT_EQ(damping_ratio_for_restitution(1.0), 0.0);
 }
 
 // Central difference (symplectic Euler) on a linear spring: stable exactly while w dt <= 2.

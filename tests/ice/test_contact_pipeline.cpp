@@ -253,6 +253,21 @@ TEST(ContactPipeline, StableStepFollowsTheLightestFloeAndTheHull) {
   EXPECT_NE(why.find("ice-hull"), std::string::npos) << why;
 }
 
+// With a restitution the dashpot is 2 zeta sqrt(k m_eff) for the pair the limit is about: the
+// damped factor sqrt(1 + zeta^2) - zeta is then the same for every floe.
+TEST(ContactPipeline, StableStepWithRestitutionUsesTheLightestPairsDashpot) {
+  const Field f = random_field(3, 5);
+  ice::ContactSettings s;
+  ice::ViscoelasticPlasticParams vp;
+  vp.set_restitution(0.4);
+  s.ice_ice = ice::ViscoelasticPlasticLaw{vp};
+  ice::ContactPipeline p(f.shapes, f.mass, f.inertia, s);
+  const double m = *std::min_element(f.mass.begin(), f.mass.end());
+  const double z = vp.damping_ratio, w = std::sqrt(1e7 / (m / 2));
+  EXPECT_NEAR(z, 0.3555, 1e-3);  // e = 0.4 (table in docs/contact.md)
+  EXPECT_NEAR(p.stable_step_s(nullptr), 0.2 * 2.0 / w * (std::sqrt(1 + z * z) - z), 1e-15);
+}
+
 core::ParamReader reader_of(const std::string& text) {
   auto src = std::make_shared<core::ParamSource>();
   src->file_name = "scenario.yaml";
@@ -286,6 +301,23 @@ TEST(ContactSettings, ReadsPerPairLawsAndNamesBadKeys) {
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("contact.ice_hull.normal_stiffness"), std::string::npos)
         << e.what();
+  }
+  const core::ParamReader with_e =
+      reader_of("contact:\n  ice_ice: {law: viscoelastic_plastic, restitution: 0.4}\n");
+  const ice::ContactSettings se = ice::read_contact_settings(with_e.child("contact"));
+  const auto& ve = std::get<ice::ViscoelasticPlasticLaw>(se.ice_ice).params;
+  EXPECT_EQ(ve.restitution, 0.4);
+  EXPECT_NEAR(ice::no_attraction_restitution(ve.damping_ratio), 0.4, 1e-12);
+  for (const char* text : {"contact:\n  ice_ice: {restitution: 0.4, normal_damping: 1e5}\n",
+                           "contact:\n  ice_ice: {restitution: 0.1}\n"}) {
+    try {
+      ice::read_contact_settings(reader_of(text).child("contact"));
+      FAIL() << "expected InputError for " << text;
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("scenario.yaml:2:"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("contact.ice_ice.restitution"), std::string::npos)
+          << e.what();
+    }
   }
   const core::ParamReader bad_law = reader_of("contact:\n  ice_ice: {law: elastic}\n");
   EXPECT_THROW(ice::read_contact_settings(bad_law.child("contact")), core::InputError);
