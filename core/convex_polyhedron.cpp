@@ -198,6 +198,19 @@ void ConvexPolyhedron::finish() {
   for (const Vec3& v : vertices_) radius_m_ = std::max(radius_m_, (v - centre_).norm());
 }
 
+double ConvexPolyhedron::surface_area_m2() const {
+  double area = 0.0;
+  for (int f = 0; f < num_faces(); ++f) {
+    // Vector area of a planar polygon, (1/2) sum v_k x v_k+1, along the face normal.
+    const int* fv = face_begin(f);
+    const int m = face_size(f);
+    Vec3 a2 = Vec3::Zero();
+    for (int k = 0; k < m; ++k) a2 += vertices_[fv[k]].cross(vertices_[fv[(k + 1) % m]]);
+    area += 0.5 * std::abs(a2.dot(face_normals_[f]));
+  }
+  return area;
+}
+
 void ConvexPolyhedron::transform_into(const Pose& pose, PosedPolyhedron& out) const {
   const Mat3 r = pose.orientation.toRotationMatrix();
   const Vec3& t = pose.position;

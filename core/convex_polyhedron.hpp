@@ -40,6 +40,7 @@ class ConvexPolyhedron {
   const std::vector<Vec3>& edge_directions() const { return edge_dirs_; }  // unit, distinct
   const Vec3& centre() const { return centre_; }          // mean of the vertices (inside the body)
   double bounding_radius_m() const { return radius_m_; }  // about centre()
+  double surface_area_m2() const;                         // sum of the face areas
   // Made by from_prism: vertices 0..n-1 are the bottom ring at z_bottom, n..2n-1 the top ring
   // directly above at z_top. 0 for a general polyhedron.
   int prism_sides() const { return prism_sides_; }

@@ -72,12 +72,22 @@ void ViscoelasticPlasticParams::set_restitution(double e) {
   damping_ratio = e >= kMinLinearRestitution ? damping_ratio_for_restitution(e) : 1.0;
 }
 
-double ViscoelasticPlasticParams::normal_damping_for(double effective_mass_kg) const {
+double ViscoelasticPlasticParams::normal_stiffness_for(double area_m2, double share) const {
+  const double k = share * normal_stiffness_n_m;
+  if (yield_overlap_m > 0.0) {
+    const double k_area = compressive_strength_pa * area_m2 / yield_overlap_m;
+    return k_area > k ? k_area : k;
+  }
+  return k;
+}
+
+double ViscoelasticPlasticParams::normal_damping_for(double stiffness_n_m, double effective_mass_kg,
+                                                     double share) const {
   if (restitution > 0.0) {
     // zeta = c / (2 sqrt(k m_eff)), the same for every pair
-    return 2.0 * damping_ratio * std::sqrt(normal_stiffness_n_m * effective_mass_kg);
+    return 2.0 * damping_ratio * std::sqrt(stiffness_n_m * effective_mass_kg * share);
   }
-  return normal_damping_n_s_m;
+  return share * normal_damping_n_s_m;
 }
 
 void ViscoelasticPlasticParams::validate(const std::string& key) const {
@@ -90,6 +100,7 @@ void ViscoelasticPlasticParams::validate(const std::string& key) const {
   require(tangential_stiffness_n_m >= 0.0, key + ".tangential_stiffness", "a number >= 0",
           tangential_stiffness_n_m);
   require(friction >= 0.0, key + ".friction", "a number >= 0", friction);
+  require(yield_overlap_m >= 0.0, key + ".yield_overlap", "a number >= 0", yield_overlap_m);
   require(restitution == 0.0 || (restitution >= kMinLinearRestitution && restitution <= 1.0),
           key + ".restitution",
           "a number in [0.1354, 1] (exp(-2), critical damping, is the least a linear dashpot that "
@@ -146,8 +157,8 @@ ContactForce ViscoelasticPlasticLaw::evaluate(const ContactKinematics& k,
   out.next = h;
   if (!(k.depth_m > 0.0)) return out;
   const double approach = -k.normal.dot(k.relative_velocity_m_s);
-  const double kn = k.stiffness_share * params.normal_stiffness_n_m;
-  const double cn = k.stiffness_share * params.normal_damping_for(k.effective_mass_kg);
+  const double kn = params.normal_stiffness_for(k.area_m2, k.stiffness_share);
+  const double cn = params.normal_damping_for(kn, k.effective_mass_kg, k.stiffness_share);
   const double cap = params.compressive_strength_pa * k.area_m2;  // |Fn| <= s_c A_c (Hopkins)
   // Fn = k_ns (d - d_p) - k_nv v_n (Hopkins; v_n the separation rate, = -approach here)
   const double trial = kn * (k.depth_m - h.plastic_overlap_m) + cn * approach;
@@ -225,11 +236,11 @@ ContactForce HystereticLinearLaw::evaluate(const ContactKinematics& k,
 }
 
 double max_normal_stiffness_n_m(const ContactLaw& law, double effective_radius_m,
-                                double reference_depth_m) {
+                                double reference_depth_m, double max_contact_area_m2) {
   struct Visitor {
-    double r, d;
+    double r, d, a;
     double operator()(const ViscoelasticPlasticLaw& l) const {
-      return l.params.normal_stiffness_n_m;
+      return l.params.normal_stiffness_for(a, 1.0);
     }
     double operator()(const HertzMindlinLaw& l) const {
       // dFn/dd = 2 E* sqrt(R* d) = S_n (Hertz)
@@ -239,7 +250,7 @@ double max_normal_stiffness_n_m(const ContactLaw& law, double effective_radius_m
       return l.params.loading_stiffness_n_m / (l.params.restitution * l.params.restitution);
     }
   };
-  return std::visit(Visitor{effective_radius_m, reference_depth_m}, law);
+  return std::visit(Visitor{effective_radius_m, reference_depth_m, max_contact_area_m2}, law);
 }
 
 }  // namespace icesim::ice

@@ -59,10 +59,17 @@ struct ViscoelasticPlasticParams {
   double friction = 0.3;                  // mu
   double restitution = 0.0;               // e of a head-on impact; 0: the fixed k_nv above
   double damping_ratio = 0.0;             // zeta that gives e (set_restitution), else unused
+  // d_y > 0: the spring stiffens to at least s_c A_c / d_y, so crushing starts after at most d_y
+  // of elastic overlap whatever the contact area (0: k_ns alone; docs/contact.md).
+  double yield_overlap_m = 0.0;
   // Sets restitution and the damping ratio whose no-attraction head-on restitution it is.
   void set_restitution(double e);
-  // The dashpot of a pair with effective mass m_eff (before the stiffness share).
-  double normal_damping_for(double effective_mass_kg) const;
+  // The normal spring of a contact of area A_c carrying the stiffness share s: s k_ns, or
+  // s_c A_c / d_y if larger (that term already belongs to this contact's own area).
+  double normal_stiffness_for(double area_m2, double share) const;
+  // Its dashpot, for effective mass m_eff: s k_nv, or with a restitution 2 zeta sqrt(k m_eff s)
+  // with k = normal_stiffness_for(...), which sums over a floe's hull panels to 2 zeta sqrt(K m).
+  double normal_damping_for(double stiffness_n_m, double effective_mass_kg, double share) const;
   void validate(const std::string& key = "contact") const;
 };
 
@@ -128,9 +135,10 @@ inline void commit_history(ContactHistoryState& h, const ContactForce& f) { h = 
 // Matter 10:235, sec. 2.2).
 core::Vec3 rotate_into_tangent_plane(const core::Vec3& f, const core::Vec3& normal);
 
-// Largest normal stiffness the law presents (N/m), for the stable step: k_ns, K_nu, or the Hertz
+// Largest normal stiffness the law presents (N/m), for the stable step: k_ns (or s_c A_max / d_y
+// with a yield overlap, A_max the largest contact area the pair can make), K_nu, or the Hertz
 // tangent stiffness 2 E* sqrt(R* d) at depth reference_depth_m.
 double max_normal_stiffness_n_m(const ContactLaw& law, double effective_radius_m,
-                                double reference_depth_m);
+                                double reference_depth_m, double max_contact_area_m2 = 0.0);
 
 }  // namespace icesim::ice

@@ -550,32 +550,41 @@ double ContactPipeline::stable_step_s(std::string* reason) const {
     if (reason != nullptr) *reason = "no floes";
     return std::numeric_limits<double>::infinity();
   }
-  const auto lightest = static_cast<std::size_t>(
-      std::min_element(mass_kg_.begin(), mass_kg_.end()) - mass_kg_.begin());
-  const double m = mass_kg_[lightest];
   const double r_min = *std::min_element(radius_m_.begin(), radius_m_.end());
   // Hertz stiffness grows with depth: evaluate it at 1 % of the smallest floe radius.
   const double d_ref = 0.01 * r_min;
-  auto damping = [](const ContactLaw& law, double effective_mass_kg) {
+  auto damping = [](const ContactLaw& law, double k, double effective_mass_kg) {
     const auto* vep = std::get_if<ViscoelasticPlasticLaw>(&law);
-    return vep != nullptr ? vep->params.normal_damping_for(effective_mass_kg) : 0.0;
+    return vep != nullptr ? vep->params.normal_damping_for(k, effective_mass_kg, 1.0) : 0.0;
   };
-  const double k_ii = max_normal_stiffness_n_m(settings_.ice_ice, 0.5 * r_min, d_ref);
-  double dt =
-      stable_time_step_s(k_ii, m, damping(settings_.ice_ice, 0.5 * m), settings_.stable_step);
+  // Every floe as the lighter body of a pair: m_eff >= m_i / 2 against another floe and m_i
+  // against the immovable hull. A contact area cannot exceed half the smaller body's surface
+  // area (a convex body's plane section lies inside its projection, whose area is at most half
+  // the surface: Cauchy's projection formula), which bounds an area-scaled stiffness. For laws
+  // with a fixed stiffness this is the lightest floe.
+  double dt = std::numeric_limits<double>::infinity();
   std::ostringstream why;
-  why << "ice-ice contact (" << law_name(settings_.ice_ice) << ", stiffness " << k_ii
-      << " N/m) on the lightest floe (" << m << " kg, floe " << lightest << ")";
-  if (!hulls_.empty()) {
-    // Against the immovable hull the effective mass is the floe's own (not half of it).
-    const double k_ih = max_normal_stiffness_n_m(settings_.ice_hull, r_min, d_ref);
+  for (std::size_t i = 0; i < shapes_.size(); ++i) {
+    const double m = mass_kg_[i];
+    const double a_max = 0.5 * shapes_[i].surface_area_m2();
+    const double k_ii = max_normal_stiffness_n_m(settings_.ice_ice, 0.5 * r_min, d_ref, a_max);
+    const double dt_i = stable_time_step_s(k_ii, m, damping(settings_.ice_ice, k_ii, 0.5 * m),
+                                           settings_.stable_step);
+    if (dt_i < dt) {
+      dt = dt_i;
+      why.str("");
+      why << "ice-ice contact (" << law_name(settings_.ice_ice) << ", stiffness " << k_ii
+          << " N/m) on floe " << i << " (" << m << " kg)";
+    }
+    if (hulls_.empty()) continue;
+    const double k_ih = max_normal_stiffness_n_m(settings_.ice_hull, r_min, d_ref, a_max);
     const double dt_h = settings_.stable_step.safety_factor *
-                        critical_time_step_s(k_ih, m, damping(settings_.ice_hull, m));
+                        critical_time_step_s(k_ih, m, damping(settings_.ice_hull, k_ih, m));
     if (dt_h < dt) {
       dt = dt_h;
       why.str("");
       why << "ice-hull contact (" << law_name(settings_.ice_hull) << ", stiffness " << k_ih
-          << " N/m) on the lightest floe (" << m << " kg, floe " << lightest << ")";
+          << " N/m) on floe " << i << " (" << m << " kg)";
     }
   }
   why << ", safety factor " << settings_.stable_step.safety_factor;

@@ -63,6 +63,7 @@ ContactLaw read_contact_law(const core::ParamReader& r) {
       p.normal_damping_n_s_m = r.non_negative("normal_damping", p.normal_damping_n_s_m);
     }
     p.compressive_strength_pa = r.positive("compressive_strength", p.compressive_strength_pa);
+    p.yield_overlap_m = r.non_negative("yield_overlap", p.yield_overlap_m);
     p.tangential_stiffness_n_m = r.non_negative("tangential_stiffness", p.tangential_stiffness_n_m);
     p.friction = r.non_negative("friction", p.friction);
     p.validate(r.path());

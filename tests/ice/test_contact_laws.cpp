@@ -324,6 +324,49 @@ TEST(ViscoelasticPlastic, DeepCrushingAgainstAWallGivesBackOnlyTheElasticEnergy)
   EXPECT_LT(v, 0.0);  // it did come off the wall
 }
 
+// With a yield overlap d_y the spring is max(k_ns, s_c A_c / d_y): crushing starts after d_y of
+// elastic overlap for a 1 m^2 and a 20 m^2 face alike (without it: 0.2 m and 4 m at k_ns = 1e7),
+// and what unloading gives back is cap d_y / 2 (1 MJ for the 20 m^2 face instead of 80 MJ).
+TEST(ViscoelasticPlastic, YieldOverlapBoundsTheElasticRangeForAnyArea) {
+  const double dy = 0.05, sc = 2e6, step = 1e-3;
+  for (double area : {1.0, 20.0}) {
+    ViscoelasticPlasticLaw law;
+    law.params.normal_stiffness_n_m = 1e7;
+    law.params.normal_damping_n_s_m = 0.0;
+    law.params.compressive_strength_pa = sc;
+    law.params.yield_overlap_m = dy;
+    law.params.validate();
+    const double cap = sc * area, k = cap / dy;  // 4e7 and 8e8 N/m, both above k_ns
+    ContactHistoryState h;
+    ContactKinematics kin;
+    kin.area_m2 = area;
+    kin.dt_s = 0.01;
+    double d = 0.0, first_plastic = -1.0;
+    for (int i = 0; i < 200; ++i) {  // load to 20 cm
+      d += step;
+      kin.depth_m = d;
+      kin.relative_velocity_m_s = Vec3(-0.1, 0, 0);
+      const ContactForce f = law.evaluate(kin, h);
+      EXPECT_NEAR(f.normal_force_n, std::min(k * d, cap), 1e-9 * cap) << area;
+      if (f.plastic && first_plastic < 0.0) first_plastic = d;
+      commit_history(h, f);
+    }
+    EXPECT_NEAR(first_plastic, dy, 1.01 * step) << area;
+    EXPECT_NEAR(h.plastic_overlap_m, 0.2 - dy, 1e-12) << area;
+    double returned = 0.0;
+    while (d > 0.0) {
+      d -= step;
+      kin.depth_m = d;
+      kin.relative_velocity_m_s = Vec3(0.1, 0, 0);
+      const ContactForce f = law.evaluate(kin, h);
+      returned += f.normal_force_n * step;
+      commit_history(h, f);
+    }
+    // Rectangle rule on a linear unloading over dy / step = 50 steps: within one step's force.
+    EXPECT_NEAR(returned, cap * dy / 2.0, cap * step) << area;
+  }
+}
+
 TEST(ViscoelasticPlastic, NeverAttractive) {
   ViscoelasticPlasticLaw law;
   ContactKinematics k;

@@ -202,28 +202,43 @@ core::TriangleMesh flat_hull(int n) {
 // box floe 1 mm into the plane meets k_ns d (+ damping) whether it touches 2 triangles or 30
 // (to 1e-9: only the area sums' rounding differs). Without the share the force was 2x, 6x and
 // 10x k_ns d on the 1 x 1, 4 x 4 and 20 x 20 meshes, and the stable step did not know it.
+// The same holds for a restitution (each panel's dashpot 2 zeta sqrt(k_i m s_i) sums to
+// 2 zeta sqrt(K m)) and for the area-scaled spring of a yield overlap (s_c A_i / d_y sums to
+// s_c A / d_y, A = 6 m^2 the box's face).
 TEST(ContactPipeline, HullForceDoesNotDependOnTheMeshing) {
-  ice::ViscoelasticPlasticParams vp;
-  vp.normal_damping_n_s_m = 1e4;
-  vp.compressive_strength_pa = 1e9;  // elastic here
-  ice::ContactSettings s;
-  s.ice_hull = ice::ViscoelasticPlasticLaw{vp};
-  const double d = 1e-3;
+  const double d = 1e-3, m = 1800.0;
+  ice::ViscoelasticPlasticParams fixed;
+  fixed.normal_damping_n_s_m = 1e4;
+  fixed.compressive_strength_pa = 1e9;  // elastic here
+  ice::ViscoelasticPlasticParams with_e = fixed;
+  with_e.set_restitution(0.3);
+  ice::ViscoelasticPlasticParams area = with_e;
+  area.yield_overlap_m = 100.0;  // s_c A / d_y = 6e7 N/m > k_ns: the area term rules
+  const double zeta = with_e.damping_ratio;
+  const double k_area = 1e9 * 6.0 / 100.0;
+  const std::vector<std::pair<ice::ViscoelasticPlasticParams, double>> cases{
+      {fixed, 1e7 * d + 1e4 * 0.02},
+      {with_e, 1e7 * d + 2.0 * zeta * std::sqrt(1e7 * m) * 0.02},
+      {area, k_area * d + 2.0 * zeta * std::sqrt(k_area * m) * 0.02}};
   const core::Quat q(Eigen::AngleAxisd(0.3, Vec3::UnitZ()));
   std::vector<double> x{0.7}, y{-0.4}, z{0.25 - d}, qw{q.w()}, qz{q.z()}, zero{0}, vz{-0.02};
   const ice::FloeSoA f{x, y, z, qw, zero, zero, qz, zero, zero, vz, zero, zero, zero};
   const std::vector<core::Pose> hp(1);
   const std::vector<core::Twist> ht(1);
-  const double expected = vp.normal_stiffness_n_m * d + vp.normal_damping_n_s_m * 0.02;
-  for (const int n : {1, 4, 20}) {
-    ice::ContactPipeline p({testing::box_shape(3, 2, 0.5)}, {1800},
-                           {core::Mat3::Identity() * 600.0}, s);
-    p.add_hull(flat_hull(n));
-    ice::ContactOutput o;
-    p.evaluate(f, hp, ht, 1e-3, o);
-    EXPECT_NEAR(o.fz[0], expected, 1e-9 * expected) << n << " x " << n << " squares";
-    if (n == 20) {
-      EXPECT_GT(o.floe_hull_contacts, 8u);  // the floe does span many panels
+  for (const auto& [vp, expected] : cases) {
+    ice::ContactSettings s;
+    s.ice_hull = ice::ViscoelasticPlasticLaw{vp};
+    for (const int n : {1, 4, 20}) {
+      ice::ContactPipeline p({testing::box_shape(3, 2, 0.5)}, {m}, {core::Mat3::Identity() * 600.0},
+                             s);
+      p.add_hull(flat_hull(n));
+      ice::ContactOutput o;
+      p.evaluate(f, hp, ht, 1e-3, o);
+      EXPECT_NEAR(o.fz[0], expected, 1e-9 * expected)
+          << n << " x " << n << " squares, e " << vp.restitution << ", d_y " << vp.yield_overlap_m;
+      if (n == 20) {
+        EXPECT_GT(o.floe_hull_contacts, 8u);  // the floe does span many panels
+      }
     }
   }
 }
@@ -268,6 +283,57 @@ TEST(ContactPipeline, StableStepWithRestitutionUsesTheLightestPairsDashpot) {
   EXPECT_NEAR(p.stable_step_s(nullptr), 0.2 * 2.0 / w * (std::sqrt(1 + z * z) - z), 1e-15);
 }
 
+// With a yield overlap the spring of a contact is up to s_c A_max / d_y, A_max half the floe's
+// surface area (no plane section of a convex body is larger): the limit is the floe with the
+// largest A_max / m, not necessarily the lightest, and the hull (m_eff = m) can set it.
+TEST(ContactPipeline, StableStepWithAYieldOverlapFollowsTheLargestContactArea) {
+  const Field f = random_field(4, 7);
+  ice::ContactSettings s;
+  ice::ViscoelasticPlasticParams vp;
+  vp.set_restitution(0.4);
+  vp.yield_overlap_m = 0.05;
+  ice::ViscoelasticPlasticParams hull = vp;
+  hull.yield_overlap_m = 0.01;  // five times stiffer: against the hull (m_eff = m) it rules
+  s.ice_ice = ice::ViscoelasticPlasticLaw{vp};
+  s.ice_hull = ice::ViscoelasticPlasticLaw{hull};
+  ice::ContactPipeline p(f.shapes, f.mass, f.inertia, s);
+  const double z = vp.damping_ratio, factor = std::sqrt(1 + z * z) - z;
+  double expected = 1e300, expected_hull = 1e300;
+  for (std::size_t i = 0; i < f.shapes.size(); ++i) {
+    // A prism's surface: two faces of area A plus the sides, perimeter x thickness.
+    const auto& v = f.shapes[i].vertices();
+    const int n = f.shapes[i].prism_sides();
+    ASSERT_GT(n, 2);
+    double plan = 0.0, perimeter = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const Vec3& a = v[k];
+      const Vec3& b = v[(k + 1) % n];
+      plan += 0.5 * (a.x() * b.y() - b.x() * a.y());
+      perimeter += (b - a).norm();
+    }
+    const double h = f.shapes[i].prism_z_top_m() - f.shapes[i].prism_z_bottom_m();
+    EXPECT_NEAR(f.shapes[i].surface_area_m2(), 2.0 * plan + perimeter * h, 1e-9);
+    const double a_max = plan + 0.5 * perimeter * h;
+    const double k = std::max(1e7, 2e6 * a_max / 0.05), k_h = std::max(1e7, 2e6 * a_max / 0.01);
+    expected = std::min(expected, 0.2 * 2.0 / std::sqrt(k / (0.5 * f.mass[i])) * factor);
+    expected_hull = std::min(expected_hull, 0.2 * 2.0 / std::sqrt(k_h / f.mass[i]) * factor);
+  }
+  std::string why;
+  EXPECT_NEAR(p.stable_step_s(&why), expected, 1e-12 * expected);
+  EXPECT_NE(why.find("ice-ice"), std::string::npos) << why;
+  // The yield overlap does stiffen these floes: the fixed k_ns alone allowed a longer step.
+  ice::ContactSettings plain;
+  ice::ViscoelasticPlasticParams no_dy = vp;
+  no_dy.yield_overlap_m = 0.0;
+  plain.ice_ice = ice::ViscoelasticPlasticLaw{no_dy};
+  EXPECT_LT(expected,
+            0.5 * ice::ContactPipeline(f.shapes, f.mass, f.inertia, plain).stable_step_s(nullptr));
+  p.add_hull(core::TriangleMesh({{-50, -50, 0}, {100, -50, 0}, {-50, 100, 0}}, {{0, 1, 2}}));
+  ASSERT_LT(expected_hull, expected);
+  EXPECT_NEAR(p.stable_step_s(&why), expected_hull, 1e-12 * expected_hull);
+  EXPECT_NE(why.find("ice-hull"), std::string::npos) << why;
+}
+
 core::ParamReader reader_of(const std::string& text) {
   auto src = std::make_shared<core::ParamSource>();
   src->file_name = "scenario.yaml";
@@ -308,6 +374,18 @@ TEST(ContactSettings, ReadsPerPairLawsAndNamesBadKeys) {
   const auto& ve = std::get<ice::ViscoelasticPlasticLaw>(se.ice_ice).params;
   EXPECT_EQ(ve.restitution, 0.4);
   EXPECT_NEAR(ice::no_attraction_restitution(ve.damping_ratio), 0.4, 1e-12);
+  const core::ParamReader with_dy =
+      reader_of("contact:\n  ice_hull: {law: viscoelastic_plastic, yield_overlap: 0.05}\n");
+  const ice::ContactSettings sd = ice::read_contact_settings(with_dy.child("contact"));
+  EXPECT_EQ(std::get<ice::ViscoelasticPlasticLaw>(sd.ice_hull).params.yield_overlap_m, 0.05);
+  try {
+    ice::read_contact_settings(
+        reader_of("contact:\n  ice_hull: {yield_overlap: -1}\n").child("contact"));
+    FAIL() << "expected InputError";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("contact.ice_hull.yield_overlap"), std::string::npos)
+        << e.what();
+  }
   for (const char* text : {"contact:\n  ice_ice: {restitution: 0.4, normal_damping: 1e5}\n",
                            "contact:\n  ice_ice: {restitution: 0.1}\n"}) {
     try {
