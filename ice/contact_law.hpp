@@ -48,9 +48,10 @@ struct ContactForce {
 
 // Hopkins' viscoelastic-plastic law (REFERENCES.md 4). The normal dashpot is either one k_nv for
 // every pair (normal_damping_n_s_m) or, when a restitution is set, the same damping ratio for every
-// pair, k_nv = 2 zeta sqrt(k_ns m_eff): with one fixed k_nv a pair of 20 m floes is ten times less
-// damped than a pair of 5 m floes and gives back almost all the elastic energy it stored at the
-// plastic cap (docs/contact.md, "Damping by restitution").
+// pair, k_nv = 2 zeta sqrt(k_ns m_eff) (zeta ~ 1 / sqrt(m_eff) for a fixed k_nv: in the crab
+// scenario 20 m floes had 4-6 times less damping than the lightest 10 m floes and gave back
+// 80-85 % of the elastic energy stored at the plastic cap; docs/contact.md, "Damping by
+// restitution").
 struct ViscoelasticPlasticParams {
   double normal_stiffness_n_m = 1e7;      // k_ns
   double normal_damping_n_s_m = 1e5;      // k_nv, used while restitution == 0
