@@ -395,6 +395,8 @@ void Integrator::start(double t, const std::vector<double>& x) {
     if (m.stage->all_own_solvers())
       check_arkode(ARKStepSetLSetupFrequency(m.erk, 1), "ARKStepSetLSetupFrequency", t);
     check_arkode(ARKStepSetPredictorMethod(m.erk, 1), "ARKStepSetPredictorMethod", t);
+    if (settings_.deduce_implicit_rhs)
+      check_arkode(ARKStepSetDeduceImplicitRhs(m.erk, SUNTRUE), "ARKStepSetDeduceImplicitRhs", t);
     // Tolerances set the Newton iteration's convergence test (a WRMS norm of the correction).
     check_arkode(
         ARKStepSStolerances(m.erk, settings_.relative_tolerance, settings_.absolute_tolerance),

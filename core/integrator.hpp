@@ -36,6 +36,10 @@ struct IntegratorSettings {
   // IMEX: solve the Newton systems with the blocks' own solvers where they provide one (false:
   // a difference-quotient band Jacobian and band LU for every block's slice).
   bool block_stage_solvers = true;
+  // IMEX: take each implicit stage's derivative from its Newton solution,
+  // f_I(z_i) = (z_i - a_i) / (h gamma) (ARKStepSetDeduceImplicitRhs), instead of evaluating the
+  // implicit part once more per stage; exact to the Newton tolerance (docs/integrators.md).
+  bool deduce_implicit_rhs = false;
 
   bool fixed_step() const;
   bool imex() const;  // an imex_* method: fixed step limited by the explicit parts only

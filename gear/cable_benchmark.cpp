@@ -31,6 +31,28 @@ class RegularWave final : public core::WaterKinematics {
                   std::span<const double> z, std::span<double> u, std::span<double> v,
                   std::span<double> w, std::span<double> ax, std::span<double> ay,
                   std::span<double> az, std::span<double> p) const override {
+    evaluate(t, x, z, u, v, w, ax, ay, az, p, {});
+  }
+  // One cos/sin per node for both (the default calls kinematics() and elevation() apart).
+  void kinematics_with_elevation(double t, std::span<const double> x, std::span<const double>,
+                                 std::span<const double> z, std::span<double> u,
+                                 std::span<double> v, std::span<double> w, std::span<double> ax,
+                                 std::span<double> ay, std::span<double> az, std::span<double> p,
+                                 std::span<double> eta) const override {
+    evaluate(t, x, z, u, v, w, ax, ay, az, p, eta);
+  }
+  double water_density() const override { return 1025.0; }
+  double gravity() const override { return 9.80665; }
+  double water_depth() const override { return std::numeric_limits<double>::infinity(); }
+  core::Vec3 current() const override { return {0.3, 0.0, 0.0}; }
+
+ private:
+  // eta empty: no elevation.
+  void evaluate(double t, std::span<const double> x, std::span<const double> z, std::span<double> u,
+                std::span<double> v, std::span<double> w, std::span<double> ax,
+                std::span<double> ay, std::span<double> az, std::span<double> p,
+                std::span<double> eta) const {
+    const bool with_eta = !eta.empty();
     for (std::size_t i = 0; i < x.size(); ++i) {
       const double th = k_ * x[i] - w_ * t;
       const double e = std::exp(k_ * std::min(z[i], 0.0));  // no stretching: values at z = 0 above
@@ -42,14 +64,9 @@ class RegularWave final : public core::WaterKinematics {
       ay[i] = 0.0;
       az[i] = -w_ * w_ * a_ * e * c;
       p[i] = 1025.0 * 9.80665 * a_ * e * c;
+      if (with_eta) eta[i] = a_ * c;
     }
   }
-  double water_density() const override { return 1025.0; }
-  double gravity() const override { return 9.80665; }
-  double water_depth() const override { return std::numeric_limits<double>::infinity(); }
-  core::Vec3 current() const override { return {0.3, 0.0, 0.0}; }
-
- private:
   double a_, w_, k_;
 };
 
@@ -129,6 +146,7 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
   s.block_stage_solvers = options.block_stage_solvers;
   s.relative_tolerance = options.relative_tolerance;
   s.absolute_tolerance = options.absolute_tolerance;
+  s.deduce_implicit_rhs = options.deduce_implicit_rhs;
   if (!s.fixed_step()) throw core::InputError("--method: expected a fixed-step method");
   std::string reason;
   const double limit = sys.stable_step_limit(&reason, s.imex());
@@ -166,11 +184,16 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
                 ? "block stage solvers"
                 : "difference-quotient band")
         << ")\n";
+  out << "right-hand-side evaluations per step (explicit + implicit): "
+      << static_cast<double>(run.stats.rhs_evaluations) /
+             static_cast<double>(std::max(1L, run.stats.steps))
+      << "\n";
   if (options.reference) {
     core::IntegratorSettings sr = s;
     sr.step_s = s.step_s / 8;
     sr.relative_tolerance = 1e-9;
     sr.absolute_tolerance = 1e-11;
+    sr.deduce_implicit_rhs = false;
     r.reference_step_s = sr.step_s;
     const RunOutcome ref = run_once(sys, sr, seconds);
     r.reference_tension_rms = rms(ref.tension);

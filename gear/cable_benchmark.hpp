@@ -44,6 +44,9 @@ struct CableBenchmarkOptions {
   double relative_tolerance = 1e-4;
   double absolute_tolerance = 1e-6;
   double bending_stiffness_n_m2 = 0.0;  // EI of the rope (0: none, the default line)
+  // IMEX: deduce the implicit stage derivatives from the Newton solutions
+  // (core::IntegratorSettings::deduce_implicit_rhs; the reference always evaluates them).
+  bool deduce_implicit_rhs = true;
 };
 inline constexpr double kSampleInterval_s = 0.1;
 

@@ -1,6 +1,6 @@
 // icesim bench cable --nodes N [--seconds S] [--method M] [--step DT] [--rtol R] [--atol A]
-// [--bending-stiffness EI] [--dq-band] [--no-reference] Throughput benchmarks of the hot loops,
-// printed as figures (never asserted in tests).
+// [--bending-stiffness EI] [--dq-band] [--no-reference] [--evaluate-stage-rhs] Throughput
+// benchmarks of the hot loops, printed as figures (never asserted in tests).
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -18,7 +18,7 @@ int bench_cable(const std::vector<std::string>& args) {
   Options opt(
       args,
       {"--nodes", "--seconds", "--method", "--step", "--rtol", "--atol", "--bending-stiffness"},
-      {"--dq-band", "--no-reference"});
+      {"--dq-band", "--no-reference", "--evaluate-stage-rhs"});
   if (!opt.positional().empty())
     throw UsageError{"unexpected argument '" + opt.positional()[0] + "'"};
   const long segments = opt.integer("--nodes", 100);
@@ -32,6 +32,7 @@ int bench_cable(const std::vector<std::string>& args) {
   o.step_s = step;
   o.reference = !opt.flag("--no-reference");
   o.block_stage_solvers = !opt.flag("--dq-band");
+  o.deduce_implicit_rhs = !opt.flag("--evaluate-stage-rhs");
   o.relative_tolerance = opt.number("--rtol", 1e-4);
   o.absolute_tolerance = opt.number("--atol", 1e-6);
   if (!(o.relative_tolerance >= 1e-14 && o.relative_tolerance <= 0.1))
