@@ -184,6 +184,19 @@ void CableBlock::resize_workspace() {
   // Node properties depend on the top segment's (winch) length only at nodes 0 and 1.
   props_.resize(n);
   for (std::size_t i = 0; i < n; ++i) props_[i] = node_props(i, seg_l0_[0]);
+  inv_l0_.resize(n - 1);
+  for (std::size_t j = 0; j + 1 < n; ++j) inv_l0_[j] = 1.0 / seg_l0_[j];
+  // A fully submerged node's mass-matrix inverse (implicit_derivatives): 1 / alpha and
+  // beta / (alpha + beta) with alpha = m + rho (Can V + Ca V_pm), beta = rho (Cat - Can) V.
+  wet_inv_alpha_.resize(n);
+  wet_kappa_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const NodeProps& np = props_[i];
+    const double adn = rho_ * (np.can + pm_ca_[i]), adt = rho_ * (np.cat + pm_ca_[i]);
+    const double alpha = np.m + adn, beta = adt - adn;
+    wet_inv_alpha_[i] = 1.0 / alpha;
+    wet_kappa_[i] = beta / (alpha + beta);
+  }
   for (auto* v : {&wj_.al, &wj_.ad, &wj_.au, &wj_.bl, &wj_.bd, &wj_.bu})
     v->assign(n, core::Mat3::Zero());
   wj_.prescribed.assign(n, 0);
@@ -498,45 +511,60 @@ void CableBlock::implicit_derivatives(double t, core::ConstStateView xs, core::S
   // The stiff part of derivatives(): dx/dt = v, and the axial tension, bending, seabed contact and
   // drag through the same mass matrix, from the cable's own states (the prescribed nodes' states
   // track the prescribed motion). Everything else is left to the explicit part.
+  // The hot path of the IMEX methods (every Newton iteration and every explicit stage): one pass
+  // over the segments writing each node's net tension force, reciprocals instead of divisions,
+  // the mass matrix's inverse of a fully submerged node precomputed (resize_workspace).
   const std::size_t n = node_count();
   auto d = dx.all();
-  std::fill(d.begin(), d.end(), 0.0);
   load_implicit_nodes(t, xs);
   ImplicitWork& w = wi_;
   const double top_len = xs[top_len_][0];
   const double top_rate = winch_rate(t, top_len);
-  std::fill(w.fx.begin(), w.fx.end(), 0.0);
-  std::fill(w.fy.begin(), w.fy.end(), 0.0);
-  std::fill(w.fz.begin(), w.fz.end(), 0.0);
-  // Axial tension, as in compute() (Hall & Goupee 2015 eqs. 2-3).
+  // Axial tension, as in compute() (Hall & Goupee 2015 eqs. 2-3); node j's force is
+  // T_j q_j - T_{j-1} q_{j-1}.
+  double pfx = 0.0, pfy = 0.0, pfz = 0.0;  // the previous segment's T q
+  constexpr double inv_ramp = 1.0 / kDampingRampStrain;
   for (std::size_t j = 0; j + 1 < n; ++j) {
-    const double l0 = j == 0 ? top_len : seg_l0_[j];
+    const double il0 = j == 0 ? 1.0 / top_len : inv_l0_[j];
     const double ddx = w.x[j + 1] - w.x[j], ddy = w.y[j + 1] - w.y[j], ddz = w.z[j + 1] - w.z[j];
     const double l = std::sqrt(ddx * ddx + ddy * ddy + ddz * ddz);
     const double inv = l > 0 ? 1.0 / l : 0.0;
     const double qx = ddx * inv, qy = ddy * inv, qz = ddz * inv;
-    const double e = l / l0 - 1.0;
+    const double e = l * il0 - 1.0;
     double tension = 0.0;
     if (e > 0.0) {
       const double de = (qx * (w.vx[j + 1] - w.vx[j]) + qy * (w.vy[j + 1] - w.vy[j]) +
-                         qz * (w.vz[j + 1] - w.vz[j])) /
-                            l0 -
-                        (j == 0 ? l / (l0 * l0) * top_rate : 0.0);
-      tension = std::fmax(0.0, seg_.ea[j] * e + damping_ramp(e) * seg_.c_int[j] * de);
+                         qz * (w.vz[j + 1] - w.vz[j])) *
+                            il0 -
+                        (j == 0 ? l * il0 * il0 * top_rate : 0.0);
+      const double r = e < kDampingRampStrain ? e * inv_ramp : 1.0;  // damping_ramp
+      const double raw = seg_.ea[j] * e + r * seg_.c_int[j] * de;
+      tension = raw > 0.0 ? raw : 0.0;
     }
     w.qx[j] = qx, w.qy[j] = qy, w.qz[j] = qz;
-    w.fx[j] += tension * qx, w.fy[j] += tension * qy, w.fz[j] += tension * qz;
-    w.fx[j + 1] -= tension * qx, w.fy[j + 1] -= tension * qy, w.fz[j + 1] -= tension * qz;
+    const double tfx = tension * qx, tfy = tension * qy, tfz = tension * qz;
+    w.fx[j] = tfx - pfx, w.fy[j] = tfy - pfy, w.fz[j] = tfz - pfz;
+    pfx = tfx, pfy = tfy, pfz = tfz;
   }
+  w.fx[n - 1] = -pfx, w.fy[n - 1] = -pfy, w.fz[n - 1] = -pfz;
   if (bending_) {  // as in compute(), on the states of the prescribed nodes
     if (n > 2) bend_k_[1] = bending_node_stiffness(top_len, seg_l0_[1], seg_.ei[0], seg_.ei[1]);
     add_bending_forces(w.x, w.y, w.z, bend_k_, w.fx, w.fy, w.fz);
   }
+  d.front() = 0.0;  // top length and hauled mass: no implicit part
+  d.back() = 0.0;
+  const bool top_prescribed = p_.top_end != EndKind::kFree;
+  const bool bottom_prescribed = p_.bottom_end == EndKind::kFixed;
+  NodeProps top_props[2];  // nodes 0 and 1 depend on the top length
+  for (std::size_t i = 0; i < std::min<std::size_t>(2, n); ++i)
+    top_props[i] = node_props(i, top_len);
   for (std::size_t i = 0; i < n; ++i) {
-    const bool prescribed = (i == 0 && p_.top_end != EndKind::kFree) ||
-                            (i + 1 == n && p_.bottom_end == EndKind::kFixed);
-    if (prescribed) continue;
-    const NodeProps np = cached_props(i, top_len);
+    double* dq = d.data() + position_index(i, 0);
+    if ((i == 0 && top_prescribed) || (i + 1 == n && bottom_prescribed)) {
+      for (std::size_t k = 0; k < kStride; ++k) dq[k] = 0.0;
+      continue;
+    }
+    const NodeProps& np = i < 2 ? top_props[i] : props_[i];
     double fx = w.fx[i], fy = w.fy[i], fz = w.fz[i];
     if (bed_) {
       const SeabedForce b =
@@ -551,28 +579,36 @@ void CableBlock::implicit_derivatives(double t, core::ConstStateView xs, core::S
     } else {
       tx = w.qx[i - 1] + w.qx[i], ty = w.qy[i - 1] + w.qy[i], tz = w.qz[i - 1] + w.qz[i];
       const double tn = std::sqrt(tx * tx + ty * ty + tz * tz);
-      if (tn > 0) tx /= tn, ty /= tn, tz /= tn;
+      if (tn > 0) {
+        const double itn = 1.0 / tn;
+        tx *= itn, ty *= itn, tz *= itn;
+      }
     }
-    double adn = 0.0, adt = 0.0;
+    // The same Sherman-Morrison inverse of m I + a_n (I - t t^T) + a_t t t^T as derivatives():
+    // (1/alpha) (I - beta / (alpha + beta) t t^T), alpha = m + a_n, beta = a_t - a_n.
+    double inv_alpha = 1.0 / np.m, kappa = 0.0;  // kappa = beta / (alpha + beta)
     if (water_) {
       const double s = submerged_share(w.eta[i] - w.z[i], np.d);
       if (s > 0.0) {
         add_drag(s, np.cdn, np.cdt, pm_cda_[i], w.u[i] - w.vx[i], w.v[i] - w.vy[i],
                  w.w[i] - w.vz[i], tx, ty, tz, fx, fy, fz);
-        adn = s * rho_ * (np.can + pm_ca_[i]);
-        adt = s * rho_ * (np.cat + pm_ca_[i]);
+        if (s == 1.0 && i >= 2) {
+          inv_alpha = wet_inv_alpha_[i], kappa = wet_kappa_[i];
+        } else {
+          const double adn = s * rho_ * (np.can + pm_ca_[i]);
+          const double adt = s * rho_ * (np.cat + pm_ca_[i]);
+          const double alpha = np.m + adn, beta = adt - adn;
+          inv_alpha = 1.0 / alpha, kappa = beta / (alpha + beta);
+        }
       }
     }
-    // The same Sherman-Morrison inverse of m I + a_n (I - t t^T) + a_t t t^T as derivatives().
-    const double alpha = np.m + adn, beta = adt - adn;
-    const double k = beta / (alpha + beta) * (fx * tx + fy * ty + fz * tz);
-    double* dq = d.data() + position_index(i, 0);
+    const double k = kappa * (fx * tx + fy * ty + fz * tz);
     dq[0] = w.vx[i];
     dq[1] = w.vy[i];
     dq[2] = w.vz[i];
-    dq[3] = (fx - k * tx) / alpha;
-    dq[4] = (fy - k * ty) / alpha;
-    dq[5] = (fz - k * tz) / alpha;
+    dq[3] = (fx - k * tx) * inv_alpha;
+    dq[4] = (fy - k * ty) * inv_alpha;
+    dq[5] = (fz - k * tz) * inv_alpha;
   }
 }
 

@@ -128,6 +128,8 @@ class CableBlock final : public core::Block {
   std::vector<double> pm_mass_, pm_volume_, pm_cda_, pm_ca_;  // per node point masses
   StableStep stable_, explicit_;
   std::vector<NodeProps> props_;  // per node, set by resize_workspace
+  std::vector<double> inv_l0_;    // 1 / unstretched length per segment ([0]: use the state's)
+  std::vector<double> wet_inv_alpha_, wet_kappa_;  // mass-matrix inverse, fully submerged
   double initial_mass_ = 0.0;
   bool bending_ = false;       // some section has EI > 0
   bool soft_bending_ = false;  // bending_ and omega_max <= 2 / explicit_.limit_s (see above)
