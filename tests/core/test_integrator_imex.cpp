@@ -65,7 +65,10 @@ class Decay final : public core::Block {
 };
 
 // Largest error at T = 2 of the non-stiff components (stiff = false) or of the stiff one.
-double imex_error(const std::string& method, double dt, double k, bool stiff_component) {
+// deduce: IntegratorSettings::deduce_implicit_rhs; evaluations: the right-hand-side evaluations
+// (explicit + implicit) per step, if not null.
+double imex_error(const std::string& method, double dt, double k, bool stiff_component,
+                  bool deduce = false, double* evaluations = nullptr) {
   core::System sys;
   auto* stiff = new StiffRelaxation(k);
   sys.add(std::unique_ptr<core::Block>(stiff));
@@ -76,6 +79,7 @@ double imex_error(const std::string& method, double dt, double k, bool stiff_com
   s.step_s = dt;
   s.relative_tolerance = 1e-12;  // Newton convergence far below the truncation error
   s.absolute_tolerance = 1e-14;
+  s.deduce_implicit_rhs = deduce;
   core::Integrator integ(sys, s);
   std::vector<double> x(sys.state_size());
   sys.initial_state(x);
@@ -83,6 +87,9 @@ double imex_error(const std::string& method, double dt, double k, bool stiff_com
   const double T = 2.0;
   double t = 0;
   while (t < T - 1e-12) t = integ.step(T, x);
+  if (evaluations)
+    *evaluations = static_cast<double>(integ.stats().rhs_evaluations) /
+                   static_cast<double>(integ.stats().steps);
   if (stiff_component) return std::abs(x[2] - stiff->exact(2, T));
   double e = std::abs(x[3] - std::exp(-T));
   for (int i = 0; i < 2; ++i)
@@ -114,6 +121,27 @@ TEST(IntegratorImex, StiffRelaxationConvergesAtTheMethodsOrder) {
       EXPECT_GT(o[1][1], 1.8) << method;
     }
     EXPECT_LT(e[1][2], 1e-4) << method;
+  }
+}
+
+TEST(IntegratorImex, DeducedStageDerivativesKeepTheResultsWithFewerEvaluations) {
+  // f_I(z_i) = (z_i - a_i) / (h gamma) from the Newton solution instead of one more evaluation
+  // per implicit stage: 3 fewer per step for ark324 (3 implicit stages), 5 for ark436.
+  const double k = 1.0e4;
+  for (const auto& [method, stages] :
+       std::vector<std::pair<std::string, int>>{{"imex_ark324", 3}, {"imex_ark436", 5}}) {
+    for (int st = 0; st < 2; ++st) {
+      double ev = 0.0, ev_deduced = 0.0;
+      const double e = imex_error(method, 0.05, k, st == 1, false, &ev);
+      const double ed = imex_error(method, 0.05, k, st == 1, true, &ev_deduced);
+      std::printf("%s, %s: error %.6e evaluating, %.6e deduced; %.2f vs %.2f evaluations/step\n",
+                  method.c_str(), st ? "stiff" : "non-stiff", e, ed, ev, ev_deduced);
+      // The stage derivatives differ by the Newton residual (tolerances 1e-12 / 1e-14), far
+      // below the truncation error (3e-6 to 2.5e-4 here): the errors agree to 1e-4 of their size
+      // (measured: identical to 7 digits, 4e-6 apart for ark436's stiff component).
+      EXPECT_NEAR(ed, e, 1e-4 * e) << method;
+      EXPECT_NEAR(ev - ev_deduced, stages, 1e-9) << method;
+    }
   }
 }
 
