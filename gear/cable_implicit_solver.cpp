@@ -138,14 +138,14 @@ void CableBlock::implicit_jacobian_blocks(double t, core::ConstStateView xs) con
         adt = s * rho_ * (np.cat + pm_ca_[i]);
       }
     }
-    // M^{-1} = (1/alpha) (I - beta / (alpha + beta) t t^T) (Sherman-Morrison, as derivatives()).
+    // M^{-1} = (1/alpha) (I - beta / (alpha + beta) t t^T) (Sherman-Morrison, as derivatives()),
+    // applied as M^{-1} X = (X - kappa t (t^T X)) / alpha: a rank-one update, not a 3x3 product.
     const double alpha = np.m + adn, beta = adt - adn;
-    const core::Mat3 minv =
-        (core::Mat3::Identity() - beta / (alpha + beta) * outer(tg, tg)) / alpha;
-    j.al[i] = (minv * j.al[i]).eval(), j.ad[i] = (minv * j.ad[i]).eval();
-    j.au[i] = (minv * j.au[i]).eval();
-    j.bl[i] = (minv * j.bl[i]).eval(), j.bd[i] = (minv * j.bd[i]).eval();
-    j.bu[i] = (minv * j.bu[i]).eval();
+    const double inv_alpha = 1.0 / alpha, kappa = beta / (alpha + beta);
+    for (core::Mat3* a : {&j.al[i], &j.ad[i], &j.au[i], &j.bl[i], &j.bd[i], &j.bu[i]}) {
+      const Eigen::RowVector3d tx = kappa * (tg.transpose() * *a);
+      *a = inv_alpha * (*a - tg * tx);
+    }
   }
 }
 
