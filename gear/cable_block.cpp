@@ -31,7 +31,12 @@ inline void add_drag(double s, double cdn, double cdt, double cda, double rx, do
 // tension is continuous where a slack segment turns taut (the Kelvin-Voigt force C de/dt
 // would jump there; cf. Hunt & Crossley 1975 for the same device in contact). Newton's
 // iteration in the IMEX methods needs a continuous right-hand side.
-inline double damping_ramp(double e) { return std::fmin(1.0, e / CableBlock::kDampingRampStrain); }
+// (Ternaries, not std::fmin / std::fmax: without -ffast-math those are libm calls; the values are
+// the same for finite arguments.)
+inline double damping_ramp(double e) {
+  const double r = e / CableBlock::kDampingRampStrain;
+  return r < 1.0 ? r : 1.0;
+}
 }  // namespace
 
 CableBlock::CableBlock(std::string name, CableParams p,
@@ -299,7 +304,8 @@ void CableBlock::compute(const core::StepContext& c, core::ConstStateView xs) co
                          qz * (w.vz[j + 1] - w.vz[j])) /
                             l0 -
                         (j == 0 ? l / (l0 * l0) * top_rate : 0.0);  // d(l/l0)/dt, l0 may vary
-      tension = std::fmax(0.0, seg_.ea[j] * e + damping_ramp(e) * seg_.c_int[j] * de);
+      const double raw = seg_.ea[j] * e + damping_ramp(e) * seg_.c_int[j] * de;
+      tension = raw > 0.0 ? raw : 0.0;
       energy += 0.5 * seg_.ea[j] * e * e * l0;  // strain energy of a taut segment
     }
     w.qx[j] = qx;
