@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -75,6 +77,10 @@ struct Integrator::Impl {
   double h_imex = 0.0;
   int good_steps = 0;
   std::vector<double> backup;
+  // IMEX: the time of the current stage's linear solves and how many there were
+  // (IntegratorSettings::jacobian_refresh_iteration).
+  double solve_t = std::numeric_limits<double>::quiet_NaN();
+  int stage_solves = 0;
   long prior_steps = 0;
   long prior_rhs = 0;
   long prior_nni = 0, prior_ncf = 0, prior_setups = 0;
@@ -177,6 +183,9 @@ ARKodeButcherTable make_table(const std::string& method) {
 struct LsContent {
   ImplicitStageSolver* solver = nullptr;
   std::exception_ptr* error = nullptr;
+  // Called before every solve (IntegratorSettings::jacobian_refresh_iteration); false: the
+  // refreshed matrix is singular (recoverable).
+  std::function<bool()> before_solve;
 };
 SUNLinearSolver_Type ls_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
 SUNLinearSolver_ID ls_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
@@ -188,6 +197,7 @@ int ls_solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, double) {
     const sunindextype n = N_VGetLength(b);
     double* xd = nvector_data(x);
     const double* bd = nvector_data(b);
+    if (c->before_solve && !c->before_solve()) return SUNLS_PACKAGE_FAIL_REC;
     std::copy(bd, bd + n, xd);
     c->solver->solve(std::span<double>(xd, static_cast<std::size_t>(n)));
     return 0;
@@ -373,6 +383,26 @@ void Integrator::start(double t, const std::vector<double>& x) {
     auto content = std::make_shared<LsContent>();
     content->solver = m.stage.get();
     content->error = &m.error;
+    if (settings_.jacobian_refresh_iteration >= 2) {
+      // The linear solves of one stage share ARKODE's current time (the stages' times differ);
+      // before the k-th, the stage solver is set up again at ARKODE's current iterate (the
+      // state of the last residual evaluation) with the stage's gamma.
+      content->before_solve = [this]() {
+        Impl& mm = *impl_;
+        double tcur = 0.0;
+        check_arkode(ARKStepGetCurrentTime(mm.erk, &tcur), "ARKStepGetCurrentTime", mm.t);
+        if (tcur != mm.solve_t) mm.solve_t = tcur, mm.stage_solves = 0;
+        if (++mm.stage_solves != settings_.jacobian_refresh_iteration) return true;
+        N_Vector ycur = nullptr;
+        double gamma = 0.0, h = 0.0;
+        check_arkode(ARKStepGetCurrentState(mm.erk, &ycur), "ARKStepGetCurrentState", tcur);
+        check_arkode(ARKStepGetCurrentGamma(mm.erk, &gamma), "ARKStepGetCurrentGamma", tcur);
+        check_arkode(ARKStepGetCurrentStep(mm.erk, &h), "ARKStepGetCurrentStep", tcur);
+        check_arkode(ARKStepGetErrWeights(mm.erk, mm.ewt), "ARKStepGetErrWeights", tcur);
+        return mm.stage->setup(tcur, std::span<const double>(nvector_data(ycur), mm.size), gamma,
+                               std::span<const double>(nvector_data(mm.ewt), mm.size), h);
+      };
+    }
     m.ls_content_owner = content;
     m.jac = make_placeholder_matrix(m.ctx);
     check_ptr(m.jac, "SUNMatNewEmpty");

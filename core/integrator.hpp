@@ -40,6 +40,12 @@ struct IntegratorSettings {
   // f_I(z_i) = (z_i - a_i) / (h gamma) (ARKStepSetDeduceImplicitRhs), instead of evaluating the
   // implicit part once more per stage; exact to the Newton tolerance (docs/integrators.md).
   bool deduce_implicit_rhs = false;
+  // IMEX: before the k-th linear solve of one stage's Newton iteration (k >= 2; 0: never),
+  // re-evaluate the Jacobians at the current iterate. The Newton matrix is otherwise the one
+  // set up at the step's first implicit stage, at ARKODE's predicted stage value; where that
+  // prediction is far off (the cable benchmark: where the wave surface crosses a node) the
+  // iteration only contracts linearly (~0.5 per iteration) and fails after 10 (docs/gear.md).
+  int jacobian_refresh_iteration = 0;
 
   bool fixed_step() const;
   bool imex() const;  // an imex_* method: fixed step limited by the explicit parts only

@@ -147,6 +147,7 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
   s.relative_tolerance = options.relative_tolerance;
   s.absolute_tolerance = options.absolute_tolerance;
   s.deduce_implicit_rhs = options.deduce_implicit_rhs;
+  s.jacobian_refresh_iteration = options.jacobian_refresh_iteration;
   if (!s.fixed_step()) throw core::InputError("--method: expected a fixed-step method");
   std::string reason;
   const double limit = sys.stable_step_limit(&reason, s.imex());
@@ -194,6 +195,7 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
     sr.relative_tolerance = 1e-9;
     sr.absolute_tolerance = 1e-11;
     sr.deduce_implicit_rhs = false;
+    sr.jacobian_refresh_iteration = 0;
     r.reference_step_s = sr.step_s;
     const RunOutcome ref = run_once(sys, sr, seconds);
     r.reference_tension_rms = rms(ref.tension);

@@ -47,6 +47,10 @@ struct CableBenchmarkOptions {
   // IMEX: deduce the implicit stage derivatives from the Newton solutions
   // (core::IntegratorSettings::deduce_implicit_rhs; the reference always evaluates them).
   bool deduce_implicit_rhs = true;
+  // IMEX: Newton matrix refreshed at the current iterate before a stage's 5th linear solve
+  // (core::IntegratorSettings::jacobian_refresh_iteration; 0: never; the reference: never).
+  // At N = 100 it removes every steady-state Newton failure (docs/gear.md).
+  int jacobian_refresh_iteration = 5;
 };
 inline constexpr double kSampleInterval_s = 0.1;
 

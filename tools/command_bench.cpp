@@ -1,5 +1,6 @@
 // icesim bench cable --nodes N [--seconds S] [--method M] [--step DT] [--rtol R] [--atol A]
-// [--bending-stiffness EI] [--dq-band] [--no-reference] [--evaluate-stage-rhs] Throughput
+// [--bending-stiffness EI] [--dq-band] [--no-reference] [--evaluate-stage-rhs]
+// [--jacobian-refresh K] Throughput
 // benchmarks of the hot loops, printed as figures (never asserted in tests).
 #include <cmath>
 #include <cstdio>
@@ -15,10 +16,10 @@ namespace icesim::tools {
 namespace {
 
 int bench_cable(const std::vector<std::string>& args) {
-  Options opt(
-      args,
-      {"--nodes", "--seconds", "--method", "--step", "--rtol", "--atol", "--bending-stiffness"},
-      {"--dq-band", "--no-reference", "--evaluate-stage-rhs"});
+  Options opt(args,
+              {"--nodes", "--seconds", "--method", "--step", "--rtol", "--atol",
+               "--bending-stiffness", "--jacobian-refresh"},
+              {"--dq-band", "--no-reference", "--evaluate-stage-rhs"});
   if (!opt.positional().empty())
     throw UsageError{"unexpected argument '" + opt.positional()[0] + "'"};
   const long segments = opt.integer("--nodes", 100);
@@ -33,6 +34,10 @@ int bench_cable(const std::vector<std::string>& args) {
   o.reference = !opt.flag("--no-reference");
   o.block_stage_solvers = !opt.flag("--dq-band");
   o.deduce_implicit_rhs = !opt.flag("--evaluate-stage-rhs");
+  const long refresh = opt.integer("--jacobian-refresh", 5);
+  if (refresh != 0 && (refresh < 2 || refresh > 100))
+    throw UsageError{"--jacobian-refresh: expected 0 (never) or 2 to 100"};
+  o.jacobian_refresh_iteration = static_cast<int>(refresh);
   o.relative_tolerance = opt.number("--rtol", 1e-4);
   o.absolute_tolerance = opt.number("--atol", 1e-6);
   if (!(o.relative_tolerance >= 1e-14 && o.relative_tolerance <= 0.1))

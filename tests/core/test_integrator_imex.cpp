@@ -145,6 +145,69 @@ TEST(IntegratorImex, DeducedStageDerivativesKeepTheResultsWithFewerEvaluations) 
   }
 }
 
+// y' = -k y^3, all implicit: y = 1 / sqrt(1 + 2 k t). At k h >> 1 the stage value is far below
+// the predicted one and the derivative 3 k y^2 changes by orders of magnitude in between.
+class StiffCubic final : public core::Block {
+ public:
+  explicit StiffCubic(double k) : Block("cubic"), k_(k) { y_ = declare_state("y", 1, "1"); }
+  void initial_state(core::StateView x) const override { x[y_][0] = 1.0; }
+  void derivatives(const core::StepContext&, core::ConstStateView x,
+                   core::StateView dx) const override {
+    const double y = x[y_][0];
+    dx[y_][0] = -k_ * y * y * y;
+  }
+  bool has_implicit_part() const override { return true; }
+  void implicit_derivatives(double, core::ConstStateView x, core::StateView dx) const override {
+    const double y = x[y_][0];
+    dx[y_][0] = -k_ * y * y * y;
+  }
+  std::size_t implicit_bandwidth() const override { return 0; }
+
+ private:
+  double k_;
+  core::StateId y_;
+};
+
+TEST(IntegratorImex, JacobianRefreshRescuesSlowNewtonIterations) {
+  const double k = 1.0e4, T = 0.2;
+  auto run = [&](int refresh, core::IntegratorStats& stats) {
+    core::System sys;
+    sys.add(std::make_unique<StiffCubic>(k));
+    sys.finalize();
+    core::IntegratorSettings s;
+    s.method = "imex_ark324";
+    s.step_s = 0.01;
+    s.relative_tolerance = 1e-8;
+    s.absolute_tolerance = 1e-10;
+    s.jacobian_refresh_iteration = refresh;
+    core::Integrator integ(sys, s);
+    std::vector<double> x(sys.state_size());
+    sys.initial_state(x);
+    integ.start(0, x);
+    double t = 0;
+    while (t < T - 1e-12) t = integ.step(T, x);
+    stats = integ.stats();
+    return x[0];
+  };
+  core::IntegratorStats plain, refreshed;
+  const double y_plain = run(0, plain), y_refreshed = run(3, refreshed);
+  const double exact = 1.0 / std::sqrt(1.0 + 2.0 * k * T);
+  std::printf(
+      "y(T) %.9f plain (%ld steps, %ld Newton, %ld failures), %.9f refreshed (%ld, %ld, "
+      "%ld), exact %.9f\n",
+      y_plain, plain.steps, plain.newton_iterations, plain.newton_failures, y_refreshed,
+      refreshed.steps, refreshed.newton_iterations, refreshed.newton_failures, exact);
+  // Measured: 926 Newton iterations and 9 failures (step halvings) without, 475 and 7 with the
+  // refresh before each stage's 3rd solve.
+  EXPECT_LT(refreshed.newton_failures, plain.newton_failures);
+  EXPECT_LT(refreshed.newton_iterations, 0.7 * static_cast<double>(plain.newton_iterations));
+  // Both solve the same stage equations (to the Newton tolerance); they differ only through
+  // their step-halving histories: 1.6e-4 from the exact value, 2e-5 apart (bounds 1e-3, 1e-4).
+  EXPECT_NEAR(y_refreshed, exact, 1e-3 * exact);
+  EXPECT_NEAR(y_plain, exact, 1e-3 * exact);
+  EXPECT_NEAR(y_refreshed, y_plain, 1e-4 * exact);
+}
+
 TEST(IntegratorImex, SplitSumsToTheFullRightHandSide) {
   core::System sys;
   sys.add(std::make_unique<StiffRelaxation>(50.0));
