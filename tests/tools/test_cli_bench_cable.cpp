@@ -1,0 +1,53 @@
+// `icesim bench cable`: its output lines, the options of the IMEX Newton iteration, bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "tests/tools/cli_harness.hpp"
+
+namespace icesim {
+namespace {
+
+// The number after `key` in the benchmark's output (NaN if absent).
+double figure(const std::string& out, const std::string& key) {
+  const auto p = out.find(key);
+  if (p == std::string::npos) return std::nan("");
+  return std::stod(out.substr(p + key.size()));
+}
+
+TEST(CliBenchCable, DeducedStageDerivativesSaveThreeEvaluationsPerStep) {
+  const auto dir = testing::scratch_dir("bench-cable");
+  const std::string base = "bench cable --nodes 10 --seconds 2 --no-reference";
+  const testing::CliResult evaluated =
+      testing::run_icesim(base + " --evaluate-stage-rhs --jacobian-refresh 0", dir);
+  ASSERT_EQ(evaluated.status, 0) << evaluated.err;
+  const testing::CliResult deduced = testing::run_icesim(base + " --jacobian-refresh 0", dir);
+  ASSERT_EQ(deduced.status, 0) << deduced.err;
+  for (const auto* r : {&evaluated, &deduced}) {
+    EXPECT_GT(figure(r->out, "node-steps/s: "), 0.0) << r->out;
+    EXPECT_GT(figure(r->out, "real-time factor: "), 0.0) << r->out;
+    EXPECT_GT(figure(r->out, "newton iterations per step: "), 0.0) << r->out;
+  }
+  const std::string key = "right-hand-side evaluations per step (explicit + implicit): ";
+  const double e = figure(evaluated.out, key), d = figure(deduced.out, key);
+  // imex_ark324 has 3 implicit stages: one evaluation fewer each (measured 15.596 and 12.596:
+  // the Newton counts agree here; bound 0.1 should a halving move between the runs).
+  EXPECT_NEAR(e - d, 3.0, 0.1) << evaluated.out << deduced.out;
+  // The refresh (default: before a stage's 5th solve) adds Jacobian setups, never evaluations.
+  const testing::CliResult refreshed = testing::run_icesim(base, dir);
+  ASSERT_EQ(refreshed.status, 0) << refreshed.err;
+  EXPECT_GT(figure(refreshed.out, key), 0.0) << refreshed.out;
+}
+
+TEST(CliBenchCable, BadJacobianRefreshExitsTwo) {
+  const auto dir = testing::scratch_dir("bench-cable-bad");
+  const testing::CliResult r =
+      testing::run_icesim("bench cable --nodes 10 --seconds 1 --jacobian-refresh 1", dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--jacobian-refresh"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+}  // namespace
+}  // namespace icesim
