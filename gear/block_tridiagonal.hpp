@@ -25,6 +25,12 @@ class BlockTridiagonal3 {
   bool factor();
   // Solves with the factors: r (3 n values, node after node) in, x out.
   void solve(std::span<core::Vec3> r_in_x_out) const;
+  // The factors, for callers that fuse solve()'s two sweeps with their own passes: the forward
+  // sweep is r_i -= multiplier(i) r_{i-1} (i >= 1), the backward one
+  // x_{n-1} = pivot_inverse(n-1) r_{n-1}, x_i = pivot_inverse(i) (r_i - upper(i) x_{i+1}).
+  const core::Mat3& multiplier(std::size_t i) const { return lower_[i]; }
+  const core::Mat3& pivot_inverse(std::size_t i) const { return diag_[i]; }
+  const core::Mat3& upper_factor(std::size_t i) const { return upper_[i]; }
 
  private:
   // After factor(): lower_ holds the multipliers L_i D'_{i-1}^{-1}, diag_ the inverses of the

@@ -183,23 +183,33 @@ void CableBlock::implicit_solve(core::StateView bz) const {
   };
   std::vector<core::Vec3>& c = wj_.c;
   std::vector<core::Vec3>& r = wj_.r;
+  const BlockTridiagonal3& f = j.s;
   for (std::size_t i = 0; i < n; ++i)
     c[i] = j.prescribed[i] ? core::Vec3(bx(i) - gamma * bv(i)) : bx(i);
+  // Right-hand side and the forward sweep of the block Thomas algorithm in one pass
+  // (BlockTridiagonal3::solve's operations, in its order).
   for (std::size_t i = 0; i < n; ++i) {
     if (j.prescribed[i]) {
       r[i] = bx(i);
-      continue;
+    } else {
+      core::Vec3 bc = j.bd[i] * c[i];
+      if (i > 0) bc += j.bl[i] * c[i - 1];
+      if (i + 1 < n) bc += j.bu[i] * c[i + 1];
+      r[i] = bx(i) + gamma * (bv(i) - bc);
     }
-    core::Vec3 bc = j.bd[i] * c[i];
-    if (i > 0) bc += j.bl[i] * c[i - 1];
-    if (i + 1 < n) bc += j.bu[i] * c[i + 1];
-    r[i] = bx(i) + gamma * (bv(i) - bc);
+    if (i > 0) r[i] -= f.multiplier(i) * r[i - 1];
   }
-  j.s.solve(r);
-  for (std::size_t i = 0; i < n; ++i) {
+  // Backward sweep, writing each node's zx and zv = (zx - c) / gamma as soon as it is final.
+  auto store = [&](std::size_t i) {
     double* q = b.data() + kStride * i;
     const core::Vec3 zv = j.prescribed[i] ? bv(i) : core::Vec3((r[i] - c[i]) / gamma);
     for (int k = 0; k < 3; ++k) q[k] = r[i][k], q[3 + k] = zv[k];
+  };
+  r[n - 1] = (f.pivot_inverse(n - 1) * r[n - 1]).eval();
+  store(n - 1);
+  for (std::size_t i = n - 1; i-- > 0;) {
+    r[i] = (f.pivot_inverse(i) * (r[i] - f.upper_factor(i) * r[i + 1])).eval();
+    store(i);
   }
   // The top length and hauled mass have no implicit part: identity rows, z = b.
 }
