@@ -44,6 +44,13 @@ struct CableBenchmarkOptions {
   double relative_tolerance = 1e-4;
   double absolute_tolerance = 1e-6;
   double bending_stiffness_n_m2 = 0.0;  // EI of the rope (0: none, the default line)
+  // IMEX: deduce the implicit stage derivatives from the Newton solutions
+  // (core::IntegratorSettings::deduce_implicit_rhs; the reference always evaluates them).
+  bool deduce_implicit_rhs = true;
+  // IMEX: Newton matrix refreshed at the current iterate before a stage's 5th linear solve
+  // (core::IntegratorSettings::jacobian_refresh_iteration; 0: never; the reference: never).
+  // At N = 100 it removes every steady-state Newton failure (docs/gear.md).
+  int jacobian_refresh_iteration = 5;
 };
 inline constexpr double kSampleInterval_s = 0.1;
 

@@ -65,7 +65,10 @@ class Decay final : public core::Block {
 };
 
 // Largest error at T = 2 of the non-stiff components (stiff = false) or of the stiff one.
-double imex_error(const std::string& method, double dt, double k, bool stiff_component) {
+// deduce: IntegratorSettings::deduce_implicit_rhs; evaluations: the right-hand-side evaluations
+// (explicit + implicit) per step, if not null.
+double imex_error(const std::string& method, double dt, double k, bool stiff_component,
+                  bool deduce = false, double* evaluations = nullptr) {
   core::System sys;
   auto* stiff = new StiffRelaxation(k);
   sys.add(std::unique_ptr<core::Block>(stiff));
@@ -76,6 +79,7 @@ double imex_error(const std::string& method, double dt, double k, bool stiff_com
   s.step_s = dt;
   s.relative_tolerance = 1e-12;  // Newton convergence far below the truncation error
   s.absolute_tolerance = 1e-14;
+  s.deduce_implicit_rhs = deduce;
   core::Integrator integ(sys, s);
   std::vector<double> x(sys.state_size());
   sys.initial_state(x);
@@ -83,6 +87,9 @@ double imex_error(const std::string& method, double dt, double k, bool stiff_com
   const double T = 2.0;
   double t = 0;
   while (t < T - 1e-12) t = integ.step(T, x);
+  if (evaluations)
+    *evaluations = static_cast<double>(integ.stats().rhs_evaluations) /
+                   static_cast<double>(integ.stats().steps);
   if (stiff_component) return std::abs(x[2] - stiff->exact(2, T));
   double e = std::abs(x[3] - std::exp(-T));
   for (int i = 0; i < 2; ++i)
@@ -115,6 +122,90 @@ TEST(IntegratorImex, StiffRelaxationConvergesAtTheMethodsOrder) {
     }
     EXPECT_LT(e[1][2], 1e-4) << method;
   }
+}
+
+TEST(IntegratorImex, DeducedStageDerivativesKeepTheResultsWithFewerEvaluations) {
+  // f_I(z_i) = (z_i - a_i) / (h gamma) from the Newton solution instead of one more evaluation
+  // per implicit stage: 3 fewer per step for ark324 (3 implicit stages), 5 for ark436.
+  const double k = 1.0e4;
+  for (const auto& [method, stages] :
+       std::vector<std::pair<std::string, int>>{{"imex_ark324", 3}, {"imex_ark436", 5}}) {
+    for (int st = 0; st < 2; ++st) {
+      double ev = 0.0, ev_deduced = 0.0;
+      const double e = imex_error(method, 0.05, k, st == 1, false, &ev);
+      const double ed = imex_error(method, 0.05, k, st == 1, true, &ev_deduced);
+      std::printf("%s, %s: error %.6e evaluating, %.6e deduced; %.2f vs %.2f evaluations/step\n",
+                  method.c_str(), st ? "stiff" : "non-stiff", e, ed, ev, ev_deduced);
+      // The stage derivatives differ by the Newton residual (tolerances 1e-12 / 1e-14), far
+      // below the truncation error (3e-6 to 2.5e-4 here): the errors agree to 1e-4 of their size
+      // (measured: identical to 7 digits, 4e-6 apart for ark436's stiff component).
+      EXPECT_NEAR(ed, e, 1e-4 * e) << method;
+      EXPECT_NEAR(ev - ev_deduced, stages, 1e-9) << method;
+    }
+  }
+}
+
+// y' = -k y^3, all implicit: y = 1 / sqrt(1 + 2 k t). At k h >> 1 the stage value is far below
+// the predicted one and the derivative 3 k y^2 changes by orders of magnitude in between.
+class StiffCubic final : public core::Block {
+ public:
+  explicit StiffCubic(double k) : Block("cubic"), k_(k) { y_ = declare_state("y", 1, "1"); }
+  void initial_state(core::StateView x) const override { x[y_][0] = 1.0; }
+  void derivatives(const core::StepContext&, core::ConstStateView x,
+                   core::StateView dx) const override {
+    const double y = x[y_][0];
+    dx[y_][0] = -k_ * y * y * y;
+  }
+  bool has_implicit_part() const override { return true; }
+  void implicit_derivatives(double, core::ConstStateView x, core::StateView dx) const override {
+    const double y = x[y_][0];
+    dx[y_][0] = -k_ * y * y * y;
+  }
+  std::size_t implicit_bandwidth() const override { return 0; }
+
+ private:
+  double k_;
+  core::StateId y_;
+};
+
+TEST(IntegratorImex, JacobianRefreshRescuesSlowNewtonIterations) {
+  const double k = 1.0e4, T = 0.2;
+  auto run = [&](int refresh, core::IntegratorStats& stats) {
+    core::System sys;
+    sys.add(std::make_unique<StiffCubic>(k));
+    sys.finalize();
+    core::IntegratorSettings s;
+    s.method = "imex_ark324";
+    s.step_s = 0.01;
+    s.relative_tolerance = 1e-8;
+    s.absolute_tolerance = 1e-10;
+    s.jacobian_refresh_iteration = refresh;
+    core::Integrator integ(sys, s);
+    std::vector<double> x(sys.state_size());
+    sys.initial_state(x);
+    integ.start(0, x);
+    double t = 0;
+    while (t < T - 1e-12) t = integ.step(T, x);
+    stats = integ.stats();
+    return x[0];
+  };
+  core::IntegratorStats plain, refreshed;
+  const double y_plain = run(0, plain), y_refreshed = run(3, refreshed);
+  const double exact = 1.0 / std::sqrt(1.0 + 2.0 * k * T);
+  std::printf(
+      "y(T) %.9f plain (%ld steps, %ld Newton, %ld failures), %.9f refreshed (%ld, %ld, "
+      "%ld), exact %.9f\n",
+      y_plain, plain.steps, plain.newton_iterations, plain.newton_failures, y_refreshed,
+      refreshed.steps, refreshed.newton_iterations, refreshed.newton_failures, exact);
+  // Measured: 926 Newton iterations and 9 failures (step halvings) without, 475 and 7 with the
+  // refresh before each stage's 3rd solve.
+  EXPECT_LT(refreshed.newton_failures, plain.newton_failures);
+  EXPECT_LT(refreshed.newton_iterations, 0.7 * static_cast<double>(plain.newton_iterations));
+  // Both solve the same stage equations (to the Newton tolerance); they differ only through
+  // their step-halving histories: 1.6e-4 from the exact value, 2e-5 apart (bounds 1e-3, 1e-4).
+  EXPECT_NEAR(y_refreshed, exact, 1e-3 * exact);
+  EXPECT_NEAR(y_plain, exact, 1e-3 * exact);
+  EXPECT_NEAR(y_refreshed, y_plain, 1e-4 * exact);
 }
 
 TEST(IntegratorImex, SplitSumsToTheFullRightHandSide) {
