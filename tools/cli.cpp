@@ -24,7 +24,8 @@ const std::map<std::string, Command>& commands() {
       {"bench",
        {command_bench,
         "throughput benchmarks: bench cable --nodes N [--seconds S] [--method M] [--step DT] "
-        "[--rtol R] [--atol A] [--bending-stiffness EI] [--dq-band] [--no-reference]"}},
+        "[--rtol R] [--atol A] [--bending-stiffness EI] [--dq-band] [--no-reference] "
+        "[--evaluate-stage-rhs] [--jacobian-refresh K]; bench contact --floes N ..."}},
       {"check", {command_check, "validate a scenario and print it fully resolved; runs nothing"}},
       {"hydro",
        {command_hydro,
@@ -69,7 +70,8 @@ void print_help() {
       "               [--json]\n"
       "  icesim bench cable --nodes N [--seconds S] [--method M] [--step DT] [--dq-band] "
       "[--no-reference]\n"
-      "               [--bending-stiffness EI]\n"
+      "               [--rtol R] [--atol A] [--bending-stiffness EI] [--evaluate-stage-rhs]\n"
+      "               [--jacobian-refresh K]\n"
       "  icesim bench contact --floes N --concentration C [--steps S] [--threads T]\n\n"
       "options:\n"
       "  --help     this text        --version  the version and git revision\n\n"

@@ -1,7 +1,8 @@
 // icesim bench cable --nodes N [--seconds S] [--method M] [--step DT] [--rtol R] [--atol A]
-// [--bending-stiffness EI] [--dq-band] [--no-reference] [--evaluate-stage-rhs]
-// [--jacobian-refresh K] Throughput
-// benchmarks of the hot loops, printed as figures (never asserted in tests).
+//   [--bending-stiffness EI] [--dq-band] [--no-reference] [--evaluate-stage-rhs]
+//   [--jacobian-refresh K]
+// icesim bench contact --floes N --concentration C [--steps S] [--threads T]
+// Throughput benchmarks of the hot loops, printed as figures (never asserted in tests).
 #include <cmath>
 #include <cstdio>
 #include <iostream>
