@@ -492,11 +492,16 @@ void ContactPipeline::set_active_floes(std::span<const std::uint32_t> ascending_
     if (ascending_ids[k] >= shapes_.size() || (k > 0 && ascending_ids[k] <= ascending_ids[k - 1]))
       throw core::RunError("contact: active floe ids must ascend and be below the floe count");
   }
+  // The broadphase's slots are the active floes in order: another set gives them other floes.
+  if (all_active_ ||
+      !std::equal(active_.begin(), active_.end(), ascending_ids.begin(), ascending_ids.end()))
+    broadphase_.invalidate();
   all_active_ = false;
   active_.assign(ascending_ids.begin(), ascending_ids.end());
 }
 
 void ContactPipeline::set_all_floes_active() {
+  if (!all_active_) broadphase_.invalidate();
   all_active_ = true;
   active_.clear();
 }

@@ -29,6 +29,7 @@
 #include "ice/contact_history.hpp"
 #include "ice/contact_settings.hpp"
 #include "ice/hull_contact_model.hpp"
+#include "ice/verlet_list_broadphase.hpp"
 
 namespace icesim::ice {
 
@@ -204,7 +205,7 @@ class ContactPipeline {
   std::vector<HullContactModel> hulls_;
   ContactHistory history_;                                         // hull pairs
   std::vector<FloePairHistory> floe_history_, floe_history_next_;  // floe pairs, (i, j) order
-  DefaultBroadphase broadphase_;
+  VerletListBroadphase broadphase_;        // the grid, reused while the floes stay within its skin
   std::vector<double> sx_, sy_, sz_, sr_;  // sphere SoA
   std::vector<CandidatePair> pairs_;
   std::vector<SeparatingAxis> axes_prev_, axes_next_;  // last run's pairs; this run's (per pair)

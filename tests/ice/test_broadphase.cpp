@@ -6,6 +6,7 @@
 
 #include "ice/broadphase.hpp"
 #include "ice/contact_history.hpp"
+#include "ice/verlet_list_broadphase.hpp"
 #include "tests/ice/random_shapes.hpp"
 
 namespace icesim::ice {
@@ -74,6 +75,44 @@ TEST(Broadphase, RepeatedCallsAfterMotionStayExact) {
     ASSERT_EQ(grid, ref) << step;
     ASSERT_EQ(sap, ref) << step;
   }
+}
+
+// The Verlet list gives the grid's pairs exactly, in the same order, however the spheres move:
+// slowly (the list is reused), fast (it is rebuilt), one sphere jumping past the skin, a radius
+// changing, the set shrinking. It is reused only while that is provably exact.
+TEST(Broadphase, VerletListMatchesTheGridExactlyAndIsReused) {
+  testing::Rng rng(14);
+  Field f = random_field(rng, 700, 70.0, 0.5, 2.0);
+  VerletListBroadphase verlet(0.1);  // skin 0.2 m for the largest radius 2 m: s/2 = 0.1 m
+  std::vector<CandidatePair> ref, list;
+  for (int step = 0; step < 200; ++step) {
+    // Up to 0.01 m per step for 150 steps (a random walk: the list lasts tens of steps), then
+    // 0.3 m (a rebuild at every call).
+    const double move = step < 150 ? 0.01 : 0.3;
+    for (std::size_t i = 0; i < f.x.size(); ++i) {
+      f.x[i] += rng.uniform(-move, move);
+      f.y[i] += rng.uniform(-move, move);
+      f.z[i] += rng.uniform(-0.1 * move, 0.1 * move);
+    }
+    if (step == 60) f.x[5] += 0.5;  // one sphere jumps past the skin
+    if (step == 80) f.r[9] *= 1.5;  // a radius changes
+    brute_force_pairs(f.set(), ref);
+    verlet.find_pairs(f.set(), list);
+    ASSERT_EQ(list, ref) << step;
+  }
+  // Rebuilt at every call of the fast phase (50); in the slow phase at the first call, the jump,
+  // the radius change and when the walk of the farthest sphere reaches s/2 (9 in all, measured).
+  EXPECT_GE(verlet.rebuilds(), 50u + 3u);
+  EXPECT_LE(verlet.rebuilds(), 50u + 30u);
+  EXPECT_EQ(verlet.calls(), 200u);
+  // A smaller set (other slots) after invalidate(); the size change alone also rebuilds.
+  Field g = random_field(rng, 300, 40.0, 0.5, 2.0);
+  verlet.invalidate();
+  brute_force_pairs(g.set(), ref);
+  verlet.find_pairs(g.set(), list);
+  EXPECT_EQ(list, ref);
+  verlet.find_pairs(Field{}.set(), list);
+  EXPECT_TRUE(list.empty());
 }
 
 TEST(ContactHistory, LookupInsertAndStaleDropOverManySteps) {
