@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 
 namespace icesim::ice {
 
@@ -272,6 +273,72 @@ CommonPlaneResult& separated(const Search& s, CommonPlaneResult& r) {
   return r;
 }
 
+// The warm search's candidates, gathered first and evaluated together: the support values of a
+// batch are computed vertex by vertex over all its candidates (an inner loop over candidates that
+// the compiler turns into vector instructions, instead of one latency-bound loop per candidate),
+// then taken in the order the sequential search takes them, with the same arithmetic per value,
+// so the result is bit for bit that of evaluating them one at a time.
+struct CandidateBatch {
+  static constexpr int kCapacity = 32;
+  enum Kind : std::uint8_t { kGeneral, kFaceA, kFaceB };
+  int count = 0;
+  alignas(16) std::array<double, kCapacity> nx, ny, nz, offset, max_a, min_b;
+  std::array<Kind, kCapacity> kind;
+  bool full() const { return count == kCapacity; }
+  void add(const Vec3& n, Kind k, double face_offset) {
+    nx[count] = n.x();
+    ny[count] = n.y();
+    nz[count] = n.z();
+    offset[count] = face_offset;
+    kind[count] = k;
+    ++count;
+  }
+  // max over A's (ring) vertices of n . a, min over B's, each plus the extrusion's share: the
+  // arithmetic of PosedPolyhedron::max_dot / min_dot, per candidate.
+  void support(const PosedPolyhedron& a, const PosedPolyhedron& b) {
+    const int k = count;
+    for (int c = 0; c < k; ++c) {
+      max_a[c] = -1e300;
+      min_b[c] = 1e300;
+    }
+    for (int i = 0; i < a.ring_vertices; ++i) {
+      const double x = a.x[i], y = a.y[i], z = a.z[i];
+      for (int c = 0; c < k; ++c) {
+        const double s = nx[c] * x + ny[c] * y + nz[c] * z;
+        max_a[c] = s > max_a[c] ? s : max_a[c];
+      }
+    }
+    for (int i = 0; i < b.ring_vertices; ++i) {
+      const double x = b.x[i], y = b.y[i], z = b.z[i];
+      for (int c = 0; c < k; ++c) {
+        const double s = nx[c] * x + ny[c] * y + nz[c] * z;
+        min_b[c] = s < min_b[c] ? s : min_b[c];
+      }
+    }
+    const Vec3 ea = a.extrude, eb = b.extrude;
+    for (int c = 0; c < k; ++c) {
+      const double e_a = nx[c] * ea.x() + ny[c] * ea.y() + nz[c] * ea.z();
+      const double e_b = nx[c] * eb.x() + ny[c] * eb.y() + nz[c] * eb.z();
+      max_a[c] += e_a > 0.0 ? e_a : 0.0;
+      min_b[c] += e_b < 0.0 ? e_b : 0.0;
+    }
+  }
+  // Takes the batch in order into the search; true if a candidate separates the bodies.
+  bool flush(Search& s) {
+    if (count == 0) return false;
+    support(s.a, s.b);
+    const int k = count;
+    count = 0;
+    for (int c = 0; c < k; ++c) {
+      const double g = kind[c] == kFaceA   ? min_b[c] - offset[c]
+                       : kind[c] == kFaceB ? -offset[c] - max_a[c]
+                                           : min_b[c] - max_a[c];
+      if (s.take(Vec3(nx[c], ny[c], nz[c]), g)) return true;
+    }
+    return false;
+  }
+};
+
 }  // namespace
 
 CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& b,
@@ -292,36 +359,65 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
   const double cone = options.warm_cone_cos;
   // An edge direction e can enter a candidate e x e' within the cone only if |e . n0| <= sin.
   const double edge_band = std::sqrt(std::max(0.0, 1.0 - cone * cone));
-  if (warm && s.consider(n0)) return separated(s, r);
-  for (int f = 0; f < a.num_faces; ++f) {
-    if ((!warm || a.face_normal[f].dot(n0) >= cone) && s.consider_face_a(f)) return separated(s, r);
-  }
-  for (int f = 0; f < b.num_faces; ++f) {
-    if ((!warm || -b.face_normal[f].dot(n0) >= cone) && s.consider_face_b(f))
-      return separated(s, r);
-  }
   std::array<int, core::kMaxPolyEdgeDirections> ea, eb;
   int na = 0, nb = 0;
-  for (int i = 0; i < a.num_edge_dirs; ++i) {
-    if (!warm || std::abs(a.edge_dir[i].dot(n0)) <= edge_band) ea[na++] = i;
-  }
-  for (int j = 0; j < b.num_edge_dirs; ++j) {
-    if (!warm || std::abs(b.edge_dir[j].dot(n0)) <= edge_band) eb[nb++] = j;
-  }
-  for (int i = 0; i < na; ++i) {
-    for (int j = 0; j < nb; ++j) {
-      Vec3 n = a.edge_dir[ea[i]].cross(b.edge_dir[eb[j]]);
-      const double len2 = n.squaredNorm();
-      if (len2 < 1e-12) continue;  // parallel edges: covered by the face normals
-      if (warm) {
+  if (warm) {
+    // A warm search evaluates every candidate of the cone unless one separates: batched.
+    CandidateBatch batch;
+    const auto add = [&](const Vec3& n, CandidateBatch::Kind k, double offset) {
+      batch.add(n, k, offset);
+      return batch.full() && batch.flush(s);
+    };
+    if (add(n0, CandidateBatch::kGeneral, 0.0)) return separated(s, r);
+    for (int f = 0; f < a.num_faces; ++f) {
+      if (a.face_normal[f].dot(n0) >= cone &&
+          add(a.face_normal[f], CandidateBatch::kFaceA, a.face_offset[f]))
+        return separated(s, r);
+    }
+    for (int f = 0; f < b.num_faces; ++f) {
+      if (-b.face_normal[f].dot(n0) >= cone &&
+          add(-b.face_normal[f], CandidateBatch::kFaceB, b.face_offset[f]))
+        return separated(s, r);
+    }
+    for (int i = 0; i < a.num_edge_dirs; ++i) {
+      if (std::abs(a.edge_dir[i].dot(n0)) <= edge_band) ea[na++] = i;
+    }
+    for (int j = 0; j < b.num_edge_dirs; ++j) {
+      if (std::abs(b.edge_dir[j].dot(n0)) <= edge_band) eb[nb++] = j;
+    }
+    for (int i = 0; i < na; ++i) {
+      for (int j = 0; j < nb; ++j) {
+        Vec3 n = a.edge_dir[ea[i]].cross(b.edge_dir[eb[j]]);
+        const double len2 = n.squaredNorm();
+        if (len2 < 1e-12) continue;  // parallel edges: covered by the face normals
         const double c = n.dot(n0);
         if (c * c < cone * cone * len2) continue;  // outside the cone (tested before the sqrt)
         if (c < 0.0) n = -n;
-      } else if (n.dot(ab) < 0.0) {
-        n = -n;  // orient from A to B by the centre-to-centre vector (Gottschalk et al. 1996)
+        n *= 1.0 / std::sqrt(len2);  // one division instead of three
+        if (add(n, CandidateBatch::kGeneral, 0.0)) return separated(s, r);
       }
-      n *= 1.0 / std::sqrt(len2);  // one division instead of three
-      if (s.consider(n)) return separated(s, r);
+    }
+    if (batch.flush(s)) return separated(s, r);
+  } else {
+    // A cold search often separates early (a pair that does not touch): one at a time.
+    for (int f = 0; f < a.num_faces; ++f) {
+      if (s.consider_face_a(f)) return separated(s, r);
+    }
+    for (int f = 0; f < b.num_faces; ++f) {
+      if (s.consider_face_b(f)) return separated(s, r);
+    }
+    na = a.num_edge_dirs;
+    nb = b.num_edge_dirs;
+    for (int i = 0; i < na; ++i) {
+      for (int j = 0; j < nb; ++j) {
+        Vec3 n = a.edge_dir[i].cross(b.edge_dir[j]);
+        const double len2 = n.squaredNorm();
+        if (len2 < 1e-12) continue;  // parallel edges: covered by the face normals
+        // Oriented from A to B by the centre-to-centre vector (Gottschalk et al. 1996).
+        if (n.dot(ab) < 0.0) n = -n;
+        n *= 1.0 / std::sqrt(len2);
+        if (s.consider(n)) return separated(s, r);
+      }
     }
   }
   const Vec3 n = s.best_n;

@@ -254,6 +254,93 @@ TEST(CommonPlane, PrismFastPathsMatchTheGeneralPathAtAnyTilt) {
   EXPECT_LE(normal_ties, 3);
 }
 
+// The warm search in the order docs/contact.md gives, one candidate at a time with the posed
+// bodies' own support functions: the reference for the batched search of common_plane.
+struct SequentialSearch {
+  bool separated = false;
+  Vec3 normal = Vec3::UnitX();
+  double gap = -1e300;
+};
+SequentialSearch sequential_warm_search(const PosedPolyhedron& a, const PosedPolyhedron& b,
+                                        const Vec3& warm, double cone) {
+  SequentialSearch s;
+  const auto take = [&](const Vec3& n, double g) {
+    if (g > s.gap) {
+      s.gap = g;
+      s.normal = n;
+    }
+    return s.separated = g > 0.0;
+  };
+  const Vec3 n0 = warm.normalized();
+  if (take(n0, b.min_dot(n0) - a.max_dot(n0))) return s;
+  for (int f = 0; f < a.num_faces; ++f) {
+    const Vec3& n = a.face_normal[f];
+    if (n.dot(n0) >= cone && take(n, b.min_dot(n) - a.face_offset[f])) return s;
+  }
+  for (int f = 0; f < b.num_faces; ++f) {
+    const Vec3 n = -b.face_normal[f];
+    if (n.dot(n0) >= cone && take(n, -b.face_offset[f] - a.max_dot(n))) return s;
+  }
+  const double band = std::sqrt(std::max(0.0, 1.0 - cone * cone));
+  for (int i = 0; i < a.num_edge_dirs; ++i) {
+    if (std::abs(a.edge_dir[i].dot(n0)) > band) continue;
+    for (int j = 0; j < b.num_edge_dirs; ++j) {
+      if (std::abs(b.edge_dir[j].dot(n0)) > band) continue;
+      Vec3 n = a.edge_dir[i].cross(b.edge_dir[j]);
+      const double len2 = n.squaredNorm();
+      if (len2 < 1e-12) continue;
+      const double c = n.dot(n0);
+      if (c * c < cone * cone * len2) continue;
+      if (c < 0.0) n = -n;
+      n *= 1.0 / std::sqrt(len2);
+      if (take(n, b.min_dot(n) - a.max_dot(n))) return s;
+    }
+  }
+  return s;
+}
+
+// The batched warm search gives the sequential one's normal and gap bit for bit: touching and
+// separated pairs (the first separating candidate ends both), prisms and general polyhedra,
+// the default cone and a half-space cone whose hundreds of candidates fill many batches.
+TEST(CommonPlane, BatchedWarmSearchEqualsTheSequentialSearchBitForBit) {
+  testing::Rng rng(77);
+  int contacts = 0, separated = 0, large = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    Pair p = make_pair(rng, rng.uniform(-0.05, 0.1));
+    if (trial % 3 == 2) {  // general polyhedra: the hulls of 24 random points on a sphere (44 faces)
+      std::vector<Vec3> pts_a, pts_b;
+      for (int k = 0; k < 24; ++k) pts_a.push_back(1.5 * rng.unit_vector());
+      for (int k = 0; k < 24; ++k) pts_b.push_back(1.5 * rng.unit_vector());
+      p.a = ConvexPolyhedron::from_points(pts_a);
+      p.b = ConvexPolyhedron::from_points(pts_b);
+      p.pb.position = p.pa.position + rng.uniform(2.5, 3.2) * rng.unit_vector();
+      p.a.transform_into(p.pa, p.wa);
+      p.b.transform_into(p.pb, p.wb);
+    }
+    const CommonPlaneResult cold = common_plane(p.wa, p.wb);
+    for (const double cone : {0.9, 0.0}) {
+      const Vec3 warm = (cold.normal + rng.uniform(0.0, 0.3) * rng.unit_vector()).normalized();
+      const SequentialSearch ref = sequential_warm_search(p.wa, p.wb, warm, cone);
+      const CommonPlaneResult r = common_plane(p.wa, p.wb, &warm, CommonPlaneOptions{cone});
+      ASSERT_EQ(r.normal.x(), ref.normal.x()) << trial;
+      ASSERT_EQ(r.normal.y(), ref.normal.y()) << trial;
+      ASSERT_EQ(r.normal.z(), ref.normal.z()) << trial;
+      if (ref.separated) {
+        ASSERT_FALSE(r.in_contact);
+        ASSERT_EQ(r.depth_m, -ref.gap);
+        ++separated;
+      } else {
+        contacts += r.in_contact ? 1 : 0;
+      }
+      large += cone == 0.0 && p.wa.num_faces + p.wb.num_faces > 32 ? 1 : 0;
+    }
+  }
+  // The trials cover both outcomes and searches of more than one batch (32 candidates).
+  EXPECT_GT(contacts, 200);
+  EXPECT_GT(separated, 50);
+  EXPECT_GT(large, 50);
+}
+
 std::vector<Eigen::Vector2d> square(double half) {
   return {{-half, -half}, {half, -half}, {half, half}, {-half, half}};
 }
