@@ -157,6 +157,8 @@ ContactBenchmarkResult run_contact_benchmark(std::size_t n_floes, double concent
     vx[i] = 0.05 * std::cos(dir);
     vy[i] = 0.05 * std::sin(dir);
   }
+  std::vector<Mat3> inertia_inv(n);
+  for (std::size_t i = 0; i < n; ++i) inertia_inv[i] = inertia[i].inverse();
   ContactPipeline pipe(shapes, mass, inertia, ContactSettings{}, threads);
   std::string why;
   const double dt = std::min(0.01, pipe.stable_step_s(&why));
@@ -184,11 +186,12 @@ ContactBenchmarkResult run_contact_benchmark(std::size_t n_floes, double concent
       vx[i] += dt * (out.fx[i] / mass[i] - confine_per_s2 * (x[i] - cx));
       vy[i] += dt * (out.fy[i] / mass[i] - confine_per_s2 * (y[i] - cy));
       vz[i] += dt * fz / mass[i];
-      const Mat3 ig = r * inertia[i] * r.transpose();
       const Vec3 w(wx[i], wy[i], wz[i]);
       const Vec3 torque = Vec3(out.tx[i], out.ty[i], out.tz[i]) + m_hyd;
-      // Euler's equations in the global frame: I dw/dt = T - w x (I w).
-      const Vec3 dw = ig.ldlt().solve(torque - w.cross(ig * w));
+      // Euler's equations in the global frame, I dw/dt = T - w x (I w), with I = R I_b R^T
+      // applied in the body frame (the body-frame inverse computed once).
+      const Vec3 wb = r.transpose() * w;
+      const Vec3 dw = r * (inertia_inv[i] * (r.transpose() * torque - wb.cross(inertia[i] * wb)));
       const Vec3 wn = w + dt * dw;
       wx[i] = wn.x();
       wy[i] = wn.y();
