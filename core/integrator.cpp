@@ -26,9 +26,19 @@ namespace {
 
 const std::vector<std::string> kFixed = {"euler", "heun",        "rk3",
                                          "rk4",   "imex_ark324", "imex_ark436"};
-const std::vector<std::string> kAll = {"euler",       "heun",        "rk3",        "rk4",
-                                       "dopri5",      "verner6",     "fehlberg8",  "cvode_bdf",
-                                       "cvode_adams", "imex_ark324", "imex_ark436"};
+const std::vector<std::string> kAll = {"euler",
+                                       "heun",
+                                       "rk3",
+                                       "rk4",
+                                       "dopri5",
+                                       "verner6",
+                                       "fehlberg8",
+                                       "cvode_bdf",
+                                       "cvode_adams",
+                                       "imex_ark324",
+                                       "imex_ark436",
+                                       "imex_ark324_adaptive",
+                                       "imex_ark436_adaptive"};
 
 std::string at_time(double t) {
   std::ostringstream s;
@@ -52,8 +62,8 @@ int IntegratorSettings::order() const {
   if (method == "heun") return 2;
   if (method == "rk3") return 3;
   if (method == "rk4") return 4;
-  if (method == "imex_ark324") return 3;
-  if (method == "imex_ark436") return 4;
+  if (method == "imex_ark324" || method == "imex_ark324_adaptive") return 3;
+  if (method == "imex_ark436" || method == "imex_ark436_adaptive") return 4;
   if (method == "dopri5") return 5;
   if (method == "verner6") return 6;
   if (method == "fehlberg8") return 8;
@@ -83,12 +93,13 @@ struct Integrator::Impl {
   int stage_solves = 0;
   long prior_steps = 0;
   long prior_rhs = 0;
-  long prior_nni = 0, prior_ncf = 0, prior_setups = 0;
+  long prior_nni = 0, prior_ncf = 0, prior_setups = 0, prior_etf = 0;
   // IMEX: the Newton systems' solver, what the custom SUNLinearSolver reaches it through, and
   // the error weights for its difference quotients.
   std::unique_ptr<ImplicitStageSolver> stage;
   std::shared_ptr<void> ls_content_owner;  // the custom SUNLinearSolver's content
   N_Vector ewt = nullptr;
+  N_Vector dky = nullptr;  // interpolate()'s output
 
   void free_solver() {
     if (erk) {
@@ -98,6 +109,9 @@ struct Integrator::Impl {
       ARKStepGetNumRhsEvals(erk, &nfe, &nfi);
       prior_steps += n;
       prior_rhs += nfe + nfi;
+      long netf = 0;
+      ARKStepGetNumErrTestFails(erk, &netf);
+      prior_etf += netf;
       if (stage) {
         long nni = 0, ncf = 0;
         ARKStepGetNumNonlinSolvIters(erk, &nni);
@@ -114,12 +128,23 @@ struct Integrator::Impl {
       CVodeGetNumRhsEvals(cvode, &nfe);
       prior_steps += n;
       prior_rhs += nfe;
+      long netf = 0;
+      CVodeGetNumErrTestFails(cvode, &netf);
+      prior_etf += netf;
+      long nni = 0, ncf = 0;
+      CVodeGetNumNonlinSolvIters(cvode, &nni);
+      CVodeGetNumNonlinSolvConvFails(cvode, &ncf);
+      prior_nni += nni;
+      prior_ncf += ncf;
+      if (stage) prior_setups += stage->setups();
       CVodeFree(&cvode);
     }
     if (ls) SUNLinSolFree(ls);
     if (jac) SUNMatDestroy(jac);
     if (y) N_VDestroy(y);
     if (ewt) N_VDestroy(ewt);
+    if (dky) N_VDestroy(dky);
+    dky = nullptr;
     stage.reset();
     ewt = nullptr;
     erk = cvode = nullptr;
@@ -285,8 +310,13 @@ int Integrator::linsys_callback(double t, N_Vector yv, N_Vector, SUNMatrix, SUNM
   Impl& m = *self->impl_;
   try {
     double h = self->settings_.step_s;
-    check_arkode(ARKStepGetCurrentStep(m.erk, &h), "ARKStepGetCurrentStep", t);
-    check_arkode(ARKStepGetErrWeights(m.erk, m.ewt), "ARKStepGetErrWeights", t);
+    if (m.cvode) {
+      check_cvode(CVodeGetCurrentStep(m.cvode, &h), "CVodeGetCurrentStep", t);
+      check_cvode(CVodeGetErrWeights(m.cvode, m.ewt), "CVodeGetErrWeights", t);
+    } else {
+      check_arkode(ARKStepGetCurrentStep(m.erk, &h), "ARKStepGetCurrentStep", t);
+      check_arkode(ARKStepGetErrWeights(m.erk, m.ewt), "ARKStepGetErrWeights", t);
+    }
     *jcur = 1;  // the Jacobians are always evaluated afresh (cheap next to ARKODE's reuse logic)
     const std::span<const double> x(nvector_data(yv), m.size);
     const std::span<const double> w(nvector_data(m.ewt), m.size);
@@ -295,6 +325,12 @@ int Integrator::linsys_callback(double t, N_Vector yv, N_Vector, SUNMatrix, SUNM
     m.error = std::current_exception();
     return -1;
   }
+}
+
+int Integrator::cvode_linsys_callback(double t, N_Vector y, N_Vector fy, SUNMatrix a, int jok,
+                                      int* jcur, double gamma, void* user, N_Vector tmp1,
+                                      N_Vector tmp2, N_Vector tmp3) {
+  return linsys_callback(t, y, fy, a, nullptr, jok, jcur, gamma, user, tmp1, tmp2, tmp3);
 }
 
 int Integrator::implicit_callback(double t, N_Vector yv, N_Vector dv, void* user) {
@@ -309,6 +345,32 @@ int Integrator::implicit_callback(double t, N_Vector yv, N_Vector dv, void* user
     m.error = std::current_exception();
     return -1;
   }
+}
+
+N_Vector Integrator::tolerance_vector() const {
+  const Impl& m = *impl_;
+  if (settings_.absolute_tolerances.size() != m.size)
+    throw InputError("integrator: " + std::to_string(settings_.absolute_tolerances.size()) +
+                     " absolute tolerances for " + std::to_string(m.size) + " states");
+  N_Vector a = make_nvector(static_cast<sunindextype>(m.size), m.ctx);
+  check_ptr(a, "N_Vector creation");
+  std::copy(settings_.absolute_tolerances.begin(), settings_.absolute_tolerances.end(),
+            nvector_data(a));
+  return a;
+}
+
+void Integrator::set_arkode_tolerances(double t) {
+  Impl& m = *impl_;
+  if (settings_.absolute_tolerances.empty()) {
+    check_arkode(
+        ARKStepSStolerances(m.erk, settings_.relative_tolerance, settings_.absolute_tolerance),
+        "ARKStepSStolerances", t);
+    return;
+  }
+  N_Vector a = tolerance_vector();
+  const int flag = ARKStepSVtolerances(m.erk, settings_.relative_tolerance, a);  // copies a
+  N_VDestroy(a);
+  check_arkode(flag, "ARKStepSVtolerances", t);
 }
 
 void Integrator::start(double t, const std::vector<double>& x) {
@@ -341,14 +403,44 @@ void Integrator::start(double t, const std::vector<double>& x) {
     check_cvode(CVodeInit(m.cvode, &Integrator::rhs_callback, t, m.y), "CVodeInit", t);
     check_cvode(CVodeSetErrHandlerFn(m.cvode, capture_error, nullptr), "CVodeSetErrHandlerFn", t);
     check_cvode(CVodeSetUserData(m.cvode, this), "CVodeSetUserData", t);
-    check_cvode(
-        CVodeSStolerances(m.cvode, settings_.relative_tolerance, settings_.absolute_tolerance),
-        "CVodeSStolerances", t);
+    if (settings_.absolute_tolerances.empty()) {
+      check_cvode(
+          CVodeSStolerances(m.cvode, settings_.relative_tolerance, settings_.absolute_tolerance),
+          "CVodeSStolerances", t);
+    } else {
+      N_Vector a = tolerance_vector();
+      const int flag = CVodeSVtolerances(m.cvode, settings_.relative_tolerance, a);
+      N_VDestroy(a);
+      check_cvode(flag, "CVodeSVtolerances", t);
+    }
     check_cvode(CVodeSetMaxNumSteps(m.cvode, 100000000), "CVodeSetMaxNumSteps", t);
     if (settings_.max_step_s > 0)
       check_cvode(CVodeSetMaxStep(m.cvode, settings_.max_step_s), "CVodeSetMaxStep", t);
     if (settings_.step_s > 0)
       check_cvode(CVodeSetInitStep(m.cvode, settings_.step_s), "CVodeSetInitStep", t);
+    if (settings_.max_order > 0)
+      check_cvode(CVodeSetMaxOrd(m.cvode, settings_.max_order), "CVodeSetMaxOrd", t);
+    if (settings_.cvode_implicit_jacobian) {
+      // Newton matrix I - gamma J_I of the blocks' implicit parts (the IMEX stage solver) in
+      // place of the whole right-hand side's Jacobian J: CVODE's Newton is a modified one
+      // anyway, and the terms left out (the explicit parts) are the non-stiff ones.
+      m.stage =
+          std::make_unique<ImplicitStageSolver>(system_, settings_.block_stage_solvers, m.ctx);
+      m.ewt = make_nvector(static_cast<sunindextype>(m.size), m.ctx);
+      check_ptr(m.ewt, "N_Vector creation");
+      auto content = std::make_shared<LsContent>();
+      content->solver = m.stage.get();
+      content->error = &m.error;
+      m.ls_content_owner = content;
+      m.jac = make_placeholder_matrix(m.ctx);
+      check_ptr(m.jac, "SUNMatNewEmpty");
+      m.ls = make_stage_linear_solver(content.get(), m.ctx);
+      check_ptr(m.ls, "SUNLinSolNewEmpty");
+      check_cvode(CVodeSetLinearSolver(m.cvode, m.ls, m.jac), "CVodeSetLinearSolver", t);
+      check_cvode(CVodeSetLinSysFn(m.cvode, &Integrator::cvode_linsys_callback), "CVodeSetLinSysFn",
+                  t);
+      return;
+    }
     // Newton iteration with a dense Jacobian for both: robust for the small stiff systems these
     // methods are chosen for.
     const auto n = static_cast<sunindextype>(m.size);
@@ -368,7 +460,7 @@ void Integrator::start(double t, const std::vector<double>& x) {
                  t);
     check_arkode(ARKStepSetUserData(m.erk, this), "ARKStepSetUserData", t);
     // Kennedy & Carpenter 2003 ARK3(2)4L[2]SA / ARK4(3)6L[2]SA pairs (SUNDIALS 6.4 tables).
-    const bool four = method == "imex_ark436";
+    const bool four = method.rfind("imex_ark436", 0) == 0;
     check_arkode(ARKStepSetTableNum(
                      m.erk, four ? ARKODE_ARK436L2SA_DIRK_6_3_4 : ARKODE_ARK324L2SA_DIRK_4_2_3,
                      four ? ARKODE_ARK436L2SA_ERK_6_3_4 : ARKODE_ARK324L2SA_ERK_4_2_3),
@@ -411,9 +503,19 @@ void Integrator::start(double t, const std::vector<double>& x) {
     check_arkode(ARKStepSetLinearSolver(m.erk, m.ls, m.jac), "ARKStepSetLinearSolver", t);
     check_arkode(ARKStepSetLinSysFn(m.erk, &Integrator::linsys_callback), "ARKStepSetLinSysFn", t);
     check_arkode(ARKStepSetMaxNumSteps(m.erk, 100000000), "ARKStepSetMaxNumSteps", t);
-    check_arkode(ARKStepSetFixedStep(m.erk, settings_.step_s), "ARKStepSetFixedStep", t);
-    m.h_imex = settings_.step_s;
-    m.good_steps = 0;
+    if (settings_.fixed_step()) {
+      check_arkode(ARKStepSetFixedStep(m.erk, settings_.step_s), "ARKStepSetFixedStep", t);
+      m.h_imex = settings_.step_s;
+      m.good_steps = 0;
+    } else {
+      // Adaptive: the pairs' embedded error estimates (Kennedy & Carpenter 2003, the b-hat
+      // rows) drive ARKODE's default PID step controller; a Newton convergence failure retries
+      // the step at ARKODE's reduced step (etacf, 0.25) instead of our halving.
+      if (settings_.max_step_s > 0)
+        check_arkode(ARKStepSetMaxStep(m.erk, settings_.max_step_s), "ARKStepSetMaxStep", t);
+      if (settings_.step_s > 0)
+        check_arkode(ARKStepSetInitStep(m.erk, settings_.step_s), "ARKStepSetInitStep", t);
+    }
     // Up to 10 Newton iterations (ARKODE's default 3 fails on lines whose segments turn from
     // slack to taut within a step; measured: 5x fewer step halvings on the cable benchmark) and
     // the maximum-order predictor (ARKODE predictor 1), without which the falling, slack start
@@ -427,10 +529,9 @@ void Integrator::start(double t, const std::vector<double>& x) {
     check_arkode(ARKStepSetPredictorMethod(m.erk, 1), "ARKStepSetPredictorMethod", t);
     if (settings_.deduce_implicit_rhs)
       check_arkode(ARKStepSetDeduceImplicitRhs(m.erk, SUNTRUE), "ARKStepSetDeduceImplicitRhs", t);
-    // Tolerances set the Newton iteration's convergence test (a WRMS norm of the correction).
-    check_arkode(
-        ARKStepSStolerances(m.erk, settings_.relative_tolerance, settings_.absolute_tolerance),
-        "ARKStepSStolerances", t);
+    // Tolerances set the Newton iteration's convergence test (a WRMS norm of the correction)
+    // and, adaptive, the local error test.
+    set_arkode_tolerances(t);
     return;
   }
 
@@ -456,9 +557,7 @@ void Integrator::start(double t, const std::vector<double>& x) {
   if (settings_.fixed_step()) {
     check_arkode(ARKStepSetFixedStep(m.erk, settings_.step_s), "ARKStepSetFixedStep", t);
   } else {
-    check_arkode(
-        ARKStepSStolerances(m.erk, settings_.relative_tolerance, settings_.absolute_tolerance),
-        "ARKStepSStolerances", t);
+    set_arkode_tolerances(t);
     if (settings_.max_step_s > 0)
       check_arkode(ARKStepSetMaxStep(m.erk, settings_.max_step_s), "ARKStepSetMaxStep", t);
     if (settings_.step_s > 0)
@@ -472,7 +571,7 @@ double Integrator::step(double t_stop, std::vector<double>& x) {
   int flag = 0;
   m.error = nullptr;
   last_sundials_message.clear();
-  if (m.erk && settings_.imex()) {
+  if (m.erk && settings_.imex() && settings_.fixed_step()) {
     // A fixed step that is halved, from the step's start, when the Newton iteration fails (a
     // slack segment snapping taut is not smooth), and doubled back after 4 good steps.
     const double* y0 = nvector_data(m.y);
@@ -513,25 +612,50 @@ double Integrator::step(double t_stop, std::vector<double>& x) {
   return t_out;
 }
 
+void Integrator::interpolate(double t, std::vector<double>& x) const {
+  Impl& m = *impl_;
+  if (!m.y) throw RunError("Integrator::interpolate called before start");
+  if (!m.dky) {
+    m.dky = make_nvector(static_cast<sunindextype>(m.size), m.ctx);
+    check_ptr(m.dky, "N_Vector creation");
+  }
+  last_sundials_message.clear();
+  if (m.erk)
+    check_arkode(ARKStepGetDky(m.erk, t, 0, m.dky), "ARKStepGetDky", t);
+  else
+    check_cvode(CVodeGetDky(m.cvode, t, 0, m.dky), "CVodeGetDky", t);
+  const double* d = nvector_data(m.dky);
+  x.assign(d, d + m.size);
+}
+
 IntegratorStats Integrator::stats() const {
   IntegratorStats s;
   const Impl& m = *impl_;
-  long n = 0, nfe = 0;
+  s.newton_iterations = m.prior_nni;
+  s.newton_failures = m.prior_ncf;
+  s.linear_setups = m.prior_setups;
+  long n = 0, nfe = 0, netf = 0;
   if (m.erk) {
     ARKStepGetNumSteps(m.erk, &n);
     long nfi = 0;
     ARKStepGetNumRhsEvals(m.erk, &nfe, &nfi);
     nfe += nfi;
+    ARKStepGetNumErrTestFails(m.erk, &netf);
   } else if (m.cvode) {
     CVodeGetNumSteps(m.cvode, &n);
     CVodeGetNumRhsEvals(m.cvode, &nfe);
+    CVodeGetNumErrTestFails(m.cvode, &netf);
+    long nni = 0, ncf = 0;
+    CVodeGetNumNonlinSolvIters(m.cvode, &nni);
+    CVodeGetNumNonlinSolvConvFails(m.cvode, &ncf);
+    s.newton_iterations += nni;
+    s.newton_failures += ncf;
+    if (m.stage) s.linear_setups += m.stage->setups();
   }
+  s.error_test_failures = m.prior_etf + netf;
   s.steps = m.prior_steps + n;
   s.rhs_evaluations = m.prior_rhs + nfe;
   s.restarts = m.restarts;
-  s.newton_iterations = m.prior_nni;
-  s.newton_failures = m.prior_ncf;
-  s.linear_setups = m.prior_setups;
   if (m.erk && m.stage) {
     long nni = 0, ncf = 0;
     ARKStepGetNumNonlinSolvIters(m.erk, &nni);

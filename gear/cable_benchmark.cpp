@@ -89,6 +89,26 @@ RunOutcome run_once(core::System& sys, const core::IntegratorSettings& s, double
   RunOutcome r;
   const auto t0 = std::chrono::steady_clock::now();
   const auto samples = static_cast<long>(std::floor(seconds / kSampleInterval_s + 1e-9));
+  if (!s.fixed_step()) {
+    // Adaptive: steps end where the error control puts them (stop time only at the end); the
+    // samples come from the dense output (a stop time at every sample would cap the step at
+    // kSampleInterval_s and cut the steps that straddle a sample short).
+    std::vector<double> xs(x.size());
+    long k = 1;
+    while (r.t < seconds - 1e-12) {
+      r.t = integ.step(seconds, x);
+      for (; k <= samples && static_cast<double>(k) * kSampleInterval_s <= r.t + 1e-12; ++k) {
+        const double ts = std::min(r.t, static_cast<double>(k) * kSampleInterval_s);
+        integ.interpolate(ts, xs);
+        sys.evaluate_outputs(ts, xs);
+        r.tension.push_back(sys.outputs_of(0)[port]);
+      }
+    }
+    r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.stats = integ.stats();
+    r.steps = r.stats.steps;
+    return r;
+  }
   for (long k = 1; k <= samples + 1; ++k) {
     const double t_out = std::min(seconds, static_cast<double>(k) * kSampleInterval_s);
     while (r.t < t_out - 1e-12) {
@@ -144,19 +164,55 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
   core::IntegratorSettings s;
   s.method = options.method;
   s.block_stage_solvers = options.block_stage_solvers;
-  s.relative_tolerance = options.relative_tolerance;
-  s.absolute_tolerance = options.absolute_tolerance;
   s.deduce_implicit_rhs = options.deduce_implicit_rhs;
   s.jacobian_refresh_iteration = options.jacobian_refresh_iteration;
-  if (!s.fixed_step()) throw core::InputError("--method: expected a fixed-step method");
+  const bool adaptive = !s.fixed_step();
+  const bool cvode = s.method == "cvode_bdf";
+  if (adaptive && !s.imex() && !cvode)
+    throw core::InputError(
+        "--method: expected a fixed-step method, an adaptive IMEX one or "
+        "cvode_bdf");
+  // Fixed step: the tolerances are the Newton iteration's only; adaptive: the error test's too,
+  // with the node velocities' absolute tolerance apart from the positions'.
+  s.relative_tolerance = options.relative_tolerance > 0 ? options.relative_tolerance
+                         : adaptive                     ? kAdaptiveRelativeTolerance
+                                                        : kFixedRelativeTolerance;
+  s.absolute_tolerance = options.absolute_tolerance > 0 ? options.absolute_tolerance
+                         : adaptive                     ? kAdaptiveAbsoluteTolerance
+                                                        : kFixedAbsoluteTolerance;
+  const double atol_velocity = options.velocity_absolute_tolerance > 0
+                                   ? options.velocity_absolute_tolerance
+                                   : kAdaptiveVelocityTolerance;
+  if (adaptive) {
+    // States: top_segment_length, then [x y z vx vy vz] per node, then hauled_mass
+    // (gear/cable_block.hpp).
+    s.absolute_tolerances.assign(sys.state_size(), s.absolute_tolerance);
+    for (std::size_t i = 1; i + 1 < sys.state_size(); ++i)
+      if ((i - 1) % 6 >= 3) s.absolute_tolerances[i] = atol_velocity;
+  }
+  // CVODE: the Newton matrix from the cable's implicit part, solved by the cable's own
+  // block-tridiagonal solver; BDF at most of order 2 (core::IntegratorSettings::max_order).
+  s.cvode_implicit_jacobian = cvode;
+  s.max_order = cvode ? (options.max_order > 0 ? options.max_order : kDefaultBdfMaxOrder) : 0;
   std::string reason;
-  const double limit = sys.stable_step_limit(&reason, s.imex());
-  s.step_s = options.step_s > 0 ? options.step_s
-             : s.imex()         ? std::min(0.9 * limit, kDefaultImexStep_s)
-                                : 0.9 * limit;
-  if (s.step_s > limit)
-    throw core::InputError("--step: " + std::to_string(s.step_s) + " s exceeds the stable step " +
-                           std::to_string(limit) + " s (" + reason + ")");
+  const double limit = sys.stable_step_limit(&reason, s.imex() || cvode);
+  if (adaptive) {
+    // The initial step (0: ARKODE's estimate) and the largest: 0.9 x the explicit part's
+    // stable step, which the error estimate only finds by rejecting steps.
+    s.step_s = options.step_s;
+    s.max_step_s = options.max_step_s > 0 ? options.max_step_s : cvode ? 0.0 : 0.9 * limit;
+    if (!cvode && s.max_step_s > limit)
+      throw core::InputError("--max-step: " + std::to_string(s.max_step_s) +
+                             " s exceeds the stable step " + std::to_string(limit) + " s (" +
+                             reason + ")");
+  } else {
+    s.step_s = options.step_s > 0 ? options.step_s
+               : s.imex()         ? std::min(0.9 * limit, kDefaultImexStep_s)
+                                  : 0.9 * limit;
+    if (s.step_s > limit)
+      throw core::InputError("--step: " + std::to_string(s.step_s) + " s exceeds the stable step " +
+                             std::to_string(limit) + " s (" + reason + ")");
+  }
   const RunOutcome run = run_once(sys, s, seconds);
   CableBenchmarkResult r;
   r.segments = segments;
@@ -174,26 +230,42 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
   r.linear_setups = run.stats.linear_setups;
   r.tension_rms = rms(run.tension);
   out << "cable: " << segments << " segments, " << r.nodes << " nodes, EI "
-      << options.bending_stiffness_n_m2 << " N m^2, " << s.method << " step " << s.step_s
-      << " s (stable step " << limit << " s: " << reason << "), " << run.steps << " steps\n";
+      << options.bending_stiffness_n_m2 << " N m^2, " << s.method;
+  if (cvode) out << " (max order " << s.max_order << ")";
+  if (adaptive)
+    out << " rtol " << s.relative_tolerance << " atol " << s.absolute_tolerance << " (velocities "
+        << atol_velocity << ") max step " << s.max_step_s << " s";
+  else
+    out << " step " << s.step_s << " s";
+  out << " (stable step " << limit << " s: " << reason << "), " << run.steps << " steps";
+  if (adaptive) out << " (mean " << run.t / static_cast<double>(std::max(1L, run.steps)) << " s)";
+  out << "\n";
   out << "node-steps/s: " << r.node_steps_per_s << "\n";
   out << "real-time factor: " << r.real_time_factor << "\n";
-  if (s.imex())
+  if (s.imex() || cvode)
     out << "newton iterations per step: " << r.newton_per_step << " (" << r.linear_setups
         << " Jacobian setups, " << r.newton_failures << " convergence failures, "
         << (s.block_stage_solvers && sys.block(0).provides_implicit_solver()
                 ? "block stage solvers"
                 : "difference-quotient band")
         << ")\n";
+  if (adaptive) out << "error test failures: " << run.stats.error_test_failures << "\n";
   out << "right-hand-side evaluations per step (explicit + implicit): "
       << static_cast<double>(run.stats.rhs_evaluations) /
              static_cast<double>(std::max(1L, run.stats.steps))
       << "\n";
   if (options.reference) {
+    // Independent of the run's own method and tolerances: imex_ark324 at a fixed step of 1/8 of
+    // the fixed step (adaptive runs: of kDefaultImexStep_s) with tight Newton tolerances.
     core::IntegratorSettings sr = s;
-    sr.step_s = s.step_s / 8;
+    sr.method = adaptive ? "imex_ark324" : s.method;
+    sr.cvode_implicit_jacobian = false;
+    sr.max_order = 0;
+    sr.max_step_s = 0.0;
+    sr.step_s = (adaptive ? std::min(0.9 * limit, kDefaultImexStep_s) : s.step_s) / 8;
     sr.relative_tolerance = 1e-9;
     sr.absolute_tolerance = 1e-11;
+    sr.absolute_tolerances.clear();
     sr.deduce_implicit_rhs = false;
     sr.jacobian_refresh_iteration = 0;
     r.reference_step_s = sr.step_s;
@@ -203,12 +275,15 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
         std::abs(r.tension_rms - r.reference_tension_rms) / r.reference_tension_rms;
     const std::size_t m = std::min(ref.tension.size(), run.tension.size());
     for (std::size_t k = 0; k < m; ++k)
-      r.max_relative_error =
-          std::max(r.max_relative_error,
-                   std::abs(run.tension[k] - ref.tension[k]) / r.reference_tension_rms);
-    out << "top tension rms: " << r.tension_rms << " N, reference (step " << sr.step_s
-        << " s, Newton tolerances 1e-9/1e-11): " << r.reference_tension_rms << " N, rms error "
-        << r.rms_relative_error << ", max error " << r.max_relative_error << " of the rms\n";
+      if (const double e = std::abs(run.tension[k] - ref.tension[k]) / r.reference_tension_rms;
+          e > r.max_relative_error) {
+        r.max_relative_error = e;
+        r.max_error_time_s = static_cast<double>(k + 1) * kSampleInterval_s;
+      }
+    out << "top tension rms: " << r.tension_rms << " N, reference (" << sr.method << " step "
+        << sr.step_s << " s, Newton tolerances 1e-9/1e-11): " << r.reference_tension_rms
+        << " N, rms error " << r.rms_relative_error << ", max error " << r.max_relative_error
+        << " of the rms (at t = " << r.max_error_time_s << " s)\n";
   }
   return r;
 }

@@ -1,9 +1,12 @@
 #pragma once
 // The cable throughput benchmark behind `icesim bench cable`: a 100 m pot line of N segments
 // hanging from a fixed point into regular waves, integrated through core::System and
-// core::Integrator with a fixed-step method: by default imex_ark324 (the axial terms implicit)
-// at the smaller of 0.9 x the explicit part's stable step and kDefaultImexStep_s; explicit
-// methods at 0.9 x the full stable step.
+// core::Integrator. By default cvode_bdf (CVODE's BDF, at most order 2) with error-controlled
+// steps and the cable's own block-tridiagonal Newton solver; also the adaptive IMEX methods
+// (imex_ark324_adaptive, imex_ark436_adaptive) and the fixed-step ones: imex_ark324 (the
+// axial terms implicit) at the smaller of 0.9 x the explicit part's stable step and
+// kDefaultImexStep_s, explicit methods at 0.9 x the full stable step. Adaptive runs sample the
+// top tension from the dense output; the accuracy reference is always fixed-step imex_ark324.
 #include <iosfwd>
 #include <string>
 
@@ -19,30 +22,48 @@ struct CableBenchmarkResult {
   double wall_s = 0.0;
   double node_steps_per_s = 0.0;  // nodes x steps / wall time
   double real_time_factor = 0.0;  // simulated time / wall time
-  // IMEX: Newton iterations (over all implicit stages) per step, Newton convergence failures,
-  // Jacobian setups.
+  // IMEX and CVODE: Newton iterations (over all implicit stages) per step, Newton convergence
+  // failures, Jacobian setups.
   double newton_per_step = 0.0;
   long newton_failures = 0, linear_setups = 0;
-  // Accuracy: the top tension sampled every kSampleInterval_s, against the same run at 1/8 of
-  // the step (NaN when the reference is not run).
+  // Accuracy: the top tension sampled every kSampleInterval_s, against a fixed-step run at 1/8
+  // of the step (adaptive methods: imex_ark324 at 1/8 of kDefaultImexStep_s) with tight Newton
+  // tolerances (zero when the reference is not run).
   double reference_step_s = 0.0;
   double tension_rms = 0.0, reference_tension_rms = 0.0;
   double rms_relative_error = 0.0;  // |rms - reference rms| / reference rms
   double max_relative_error = 0.0;  // max |T - T_ref| / reference rms
+  double max_error_time_s = 0.0;    // the sample time of that largest deviation
 };
 
+// Adaptive defaults (N = 100, docs/gear.md): absolute tolerances 0.1 mm on the positions and
+// 1 mm/s on the velocities, and a relative one small enough that they rule (1e-5 of the 98 m
+// depth is 1 mm). Fixed step: the Newton iteration's tolerances (see relative_tolerance).
+inline constexpr double kAdaptiveRelativeTolerance = 1e-5;
+inline constexpr double kAdaptiveAbsoluteTolerance = 1e-4;
+inline constexpr double kAdaptiveVelocityTolerance = 1e-3;
+inline constexpr double kFixedRelativeTolerance = 1e-4;
+inline constexpr double kFixedAbsoluteTolerance = 1e-6;
+inline constexpr int kDefaultBdfMaxOrder = 2;
+
 struct CableBenchmarkOptions {
-  std::string method = "imex_ark324";
-  double step_s = 0.0;              // 0: chosen as above
+  std::string method = "cvode_bdf";
+  double step_s = 0.0;              // fixed step (0: chosen as above); adaptive: initial step
+  double max_step_s = 0.0;          // adaptive: largest step (0: 0.9 x the explicit part's)
   bool reference = true;            // also run the 1/8-step reference (not timed)
   bool block_stage_solvers = true;  // false: DQ band fallback for the Newton systems
-  // IMEX: the Newton iteration's tolerances (core::IntegratorSettings); the reference always
-  // uses relative 1e-9, absolute 1e-11. 1e-4 / 1e-6 (1 um on the node positions) converges the
-  // stage solves well below the step's own error: at N = 100 the tension RMS error against the
-  // reference is 2.4e-4 with them and 3.0e-4 with 1e-6 / 1e-9, for 7.4 instead of 10.3 Newton
-  // iterations per step (docs/gear.md).
-  double relative_tolerance = 1e-4;
-  double absolute_tolerance = 1e-6;
+  // The tolerances (0: the defaults above). Fixed-step IMEX: the Newton iteration's only; the
+  // reference always uses relative 1e-9, absolute 1e-11. 1e-4 / 1e-6 (1 um on the node
+  // positions) converges the stage solves well below the step's own error: at N = 100 the
+  // tension RMS error against the reference is 2.4e-4 with them and 3.0e-4 with 1e-6 / 1e-9,
+  // for 7.4 instead of 10.3 Newton iterations per step (docs/gear.md). Adaptive: the local
+  // error test's (and, scaled by the methods, the Newton iteration's); absolute_tolerance is the
+  // positions' (and the top length's and hauled mass's), velocity_absolute_tolerance the node
+  // velocities'.
+  double relative_tolerance = 0.0;
+  double absolute_tolerance = 0.0;
+  double velocity_absolute_tolerance = 0.0;
+  int max_order = 0;                    // cvode_bdf: the largest BDF order (0: kDefaultBdfMaxOrder)
   double bending_stiffness_n_m2 = 0.0;  // EI of the rope (0: none, the default line)
   // IMEX: deduce the implicit stage derivatives from the Newton solutions
   // (core::IntegratorSettings::deduce_implicit_rhs; the reference always evaluates them).

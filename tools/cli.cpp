@@ -24,8 +24,10 @@ const std::map<std::string, Command>& commands() {
       {"bench",
        {command_bench,
         "throughput benchmarks: bench cable --nodes N [--seconds S] [--method M] [--step DT] "
-        "[--rtol R] [--atol A] [--bending-stiffness EI] [--dq-band] [--no-reference] "
-        "[--evaluate-stage-rhs] [--jacobian-refresh K]; bench contact --floes N ..."}},
+        "[--rtol R] [--atol A] [--atol-velocity AV] [--max-step H] [--max-order Q] "
+        "[--bending-stiffness EI] [--dq-band] [--no-reference] [--evaluate-stage-rhs] "
+        "[--jacobian-refresh K] (default cvode_bdf, adaptive; --step DT: imex_ark324 at DT); "
+        "bench contact --floes N ..."}},
       {"check", {command_check, "validate a scenario and print it fully resolved; runs nothing"}},
       {"hydro",
        {command_hydro,
@@ -70,8 +72,10 @@ void print_help() {
       "               [--json]\n"
       "  icesim bench cable --nodes N [--seconds S] [--method M] [--step DT] [--dq-band] "
       "[--no-reference]\n"
-      "               [--rtol R] [--atol A] [--bending-stiffness EI] [--evaluate-stage-rhs]\n"
-      "               [--jacobian-refresh K]\n"
+      "               [--rtol R] [--atol A] [--atol-velocity AV] [--max-step H] [--max-order Q]\n"
+      "               [--bending-stiffness EI] [--evaluate-stage-rhs] [--jacobian-refresh K]\n"
+      "               (default method cvode_bdf with adaptive steps; --step DT alone: the\n"
+      "               fixed-step imex_ark324 at DT)\n"
       "  icesim bench contact --floes N --concentration C [--steps S] [--threads T]\n\n"
       "options:\n"
       "  --help     this text        --version  the version and git revision\n\n"

@@ -1,6 +1,6 @@
 // icesim bench cable --nodes N [--seconds S] [--method M] [--step DT] [--rtol R] [--atol A]
-//   [--bending-stiffness EI] [--dq-band] [--no-reference] [--evaluate-stage-rhs]
-//   [--jacobian-refresh K]
+//   [--atol-velocity AV] [--max-step H] [--max-order Q] [--bending-stiffness EI] [--dq-band]
+//   [--no-reference] [--evaluate-stage-rhs] [--jacobian-refresh K]
 // icesim bench contact --floes N --concentration C [--steps S] [--threads T]
 // Throughput benchmarks of the hot loops, printed as figures (never asserted in tests).
 #include <cmath>
@@ -18,8 +18,8 @@ namespace {
 
 int bench_cable(const std::vector<std::string>& args) {
   Options opt(args,
-              {"--nodes", "--seconds", "--method", "--step", "--rtol", "--atol",
-               "--bending-stiffness", "--jacobian-refresh"},
+              {"--nodes", "--seconds", "--method", "--step", "--rtol", "--atol", "--atol-velocity",
+               "--max-step", "--max-order", "--bending-stiffness", "--jacobian-refresh"},
               {"--dq-band", "--no-reference", "--evaluate-stage-rhs"});
   if (!opt.positional().empty())
     throw UsageError{"unexpected argument '" + opt.positional()[0] + "'"};
@@ -30,8 +30,17 @@ int bench_cable(const std::vector<std::string>& args) {
   const double step = opt.number("--step", 0.0);
   if (step < 0) throw UsageError{"--step: expected a positive step in seconds"};
   gear::CableBenchmarkOptions o;
-  o.method = opt.value("--method", "imex_ark324");
+  // The fixed-step options without --method select the fixed-step IMEX method (the default
+  // before the adaptive one): --step DT is its step, as before.
+  const bool fixed_options =
+      step > 0 || opt.has("--jacobian-refresh") || opt.flag("--evaluate-stage-rhs");
+  o.method = opt.value("--method", fixed_options ? "imex_ark324" : o.method);
   o.step_s = step;
+  o.max_step_s = opt.number("--max-step", 0.0);
+  if (o.max_step_s < 0) throw UsageError{"--max-step: expected a positive step in seconds"};
+  const long order = opt.integer("--max-order", 0);
+  if (order < 0 || order > 5) throw UsageError{"--max-order: expected 1 to 5 (0: the default)"};
+  o.max_order = static_cast<int>(order);
   o.reference = !opt.flag("--no-reference");
   o.block_stage_solvers = !opt.flag("--dq-band");
   o.deduce_implicit_rhs = !opt.flag("--evaluate-stage-rhs");
@@ -39,12 +48,17 @@ int bench_cable(const std::vector<std::string>& args) {
   if (refresh != 0 && (refresh < 2 || refresh > 100))
     throw UsageError{"--jacobian-refresh: expected 0 (never) or 2 to 100"};
   o.jacobian_refresh_iteration = static_cast<int>(refresh);
-  o.relative_tolerance = opt.number("--rtol", 1e-4);
-  o.absolute_tolerance = opt.number("--atol", 1e-6);
-  if (!(o.relative_tolerance >= 1e-14 && o.relative_tolerance <= 0.1))
+  // 0: the method's default (gear/cable_benchmark.hpp).
+  o.relative_tolerance = opt.number("--rtol", 0.0);
+  o.absolute_tolerance = opt.number("--atol", 0.0);
+  o.velocity_absolute_tolerance = opt.number("--atol-velocity", 0.0);
+  if (opt.has("--rtol") && !(o.relative_tolerance >= 1e-14 && o.relative_tolerance <= 0.1))
     throw UsageError{"--rtol: expected 1e-14 to 0.1"};
-  if (!(o.absolute_tolerance >= 1e-16 && o.absolute_tolerance <= 1.0))
+  if (opt.has("--atol") && !(o.absolute_tolerance >= 1e-16 && o.absolute_tolerance <= 1.0))
     throw UsageError{"--atol: expected 1e-16 to 1"};
+  if (opt.has("--atol-velocity") &&
+      !(o.velocity_absolute_tolerance >= 1e-16 && o.velocity_absolute_tolerance <= 1.0))
+    throw UsageError{"--atol-velocity: expected 1e-16 to 1"};
   o.bending_stiffness_n_m2 = opt.number("--bending-stiffness", 0.0);
   if (!(o.bending_stiffness_n_m2 >= 0 && std::isfinite(o.bending_stiffness_n_m2)))
     throw UsageError{"--bending-stiffness: expected a non-negative EI in N m^2"};
