@@ -40,6 +40,39 @@ TEST(CliBenchCable, DeducedStageDerivativesSaveThreeEvaluationsPerStep) {
   EXPECT_GT(figure(refreshed.out, key), 0.0) << refreshed.out;
 }
 
+TEST(CliBenchCable, DefaultIsAdaptiveBdfAndStepSelectsTheFixedImexMethod) {
+  const auto dir = testing::scratch_dir("bench-cable-adaptive");
+  const testing::CliResult bdf = testing::run_icesim("bench cable --nodes 10 --seconds 2", dir);
+  ASSERT_EQ(bdf.status, 0) << bdf.err;
+  EXPECT_NE(bdf.out.find("cvode_bdf (max order 2)"), std::string::npos) << bdf.out;
+  EXPECT_GT(figure(bdf.out, "error test failures: "), -1.0) << bdf.out;
+  // CVODE: about one Newton iteration (one full evaluation) per step (measured 1.3-1.5 at
+  // N = 100), against ~7 for the fixed-step IMEX method.
+  EXPECT_LT(figure(bdf.out, "newton iterations per step: "), 3.0) << bdf.out;
+  // Against the fixed-step reference (N = 10, 2 s: measured RMS error 4.6e-3, largest deviation
+  // 2.6 % of the RMS); a broken dense output or misplaced samples give tens of percent.
+  EXPECT_LT(figure(bdf.out, "rms error "), 2e-2) << bdf.out;
+  EXPECT_LT(figure(bdf.out, "max error "), 0.1) << bdf.out;
+  const testing::CliResult fixed =
+      testing::run_icesim("bench cable --nodes 10 --seconds 2 --step 0.05 --no-reference", dir);
+  ASSERT_EQ(fixed.status, 0) << fixed.err;
+  EXPECT_NE(fixed.out.find("imex_ark324 step 0.05 s"), std::string::npos) << fixed.out;
+  const testing::CliResult ark = testing::run_icesim(
+      "bench cable --nodes 10 --seconds 2 --method imex_ark324_adaptive --no-reference", dir);
+  ASSERT_EQ(ark.status, 0) << ark.err;
+  EXPECT_NE(ark.out.find("imex_ark324_adaptive rtol"), std::string::npos) << ark.out;
+  EXPECT_GT(figure(ark.out, "real-time factor: "), 0.0) << ark.out;
+}
+
+TEST(CliBenchCable, BadMaxOrderExitsTwo) {
+  const auto dir = testing::scratch_dir("bench-cable-bad-order");
+  const testing::CliResult r =
+      testing::run_icesim("bench cable --nodes 10 --seconds 1 --max-order 6", dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--max-order"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
 TEST(CliBenchCable, BadJacobianRefreshExitsTwo) {
   const auto dir = testing::scratch_dir("bench-cable-bad");
   const testing::CliResult r =
