@@ -35,8 +35,10 @@ struct IntegratorSettings {
   double relative_tolerance = 1e-6;
   double absolute_tolerance = 1e-9;
   double max_step_s = 0.0;  // adaptive: largest step (0: no limit)
-  // Adaptive ARKStep and CVODE: one absolute tolerance per state (ARKStepSVtolerances,
-  // CVodeSVtolerances), e.g. positions and velocities apart; empty: absolute_tolerance for all.
+  // ARKStep (IMEX at a fixed step: its Newton test) and CVODE: one absolute tolerance per state
+  // (ARKStepSVtolerances, CVodeSVtolerances), e.g. positions and velocities apart; empty:
+  // absolute_tolerance for all. Its size must match the state's at every start() (a block that
+  // resizes its state makes start() throw InputError).
   std::vector<double> absolute_tolerances;
   // IMEX: solve the Newton systems with the blocks' own solvers where they provide one (false:
   // a difference-quotient band Jacobian and band LU for every block's slice).
