@@ -1,6 +1,6 @@
-// Cable throughput: a 100 m pot line of N segments hanging in regular waves, imex_ark324 at
-// 50 ms with the cable's own stage solver (gear/cable_benchmark.cpp). Reports node-steps per second
-// and the real-time factor as counters.
+// Cable throughput: a 100 m pot line of N segments hanging in regular waves, the benchmark's
+// default method (adaptive cvode_bdf, order <= 2, with the cable's own block solver;
+// gear/cable_benchmark.cpp). Reports node-steps per second and the real-time factor as counters.
 #include <benchmark/benchmark.h>
 
 #include <sstream>
