@@ -82,6 +82,7 @@ ContactPipeline::ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes
   sy_.resize(n);
   sz_.resize(n);
   sr_.resize(n);
+  kinematics_.resize(n);
   workers_.resize(static_cast<std::size_t>(threads_));
   for (int t = 1; t < threads_; ++t)
     pool_.emplace_back([this, t] { worker_loop(static_cast<std::size_t>(t)); });
@@ -195,12 +196,12 @@ void ContactPipeline::worker_loop(std::size_t id) {
   }
 }
 
-double ContactPipeline::gap_along(const FloeSoA& floes, std::size_t i, std::size_t j,
-                                  const Vec3& n) const {
+double ContactPipeline::gap_along(std::size_t i, std::size_t j, const Vec3& n) const {
   // Support of a posed convex body along n: c . n + max_v v . (R^T n) over its body-frame
   // vertices (the support function commutes with the rigid motion).
   const auto support = [&](std::size_t k, const Vec3& d) {
-    const core::Quat q = floes.pose(k).orientation;  // normalised, as the posing uses it
+    const core::Pose& pose = kinematics_[k].pose;  // normalised, as the posing uses it
+    const core::Quat& q = pose.orientation;
     const Vec3 db = q.conjugate() * d;
     const core::ConvexPolyhedron& shape = shapes_[k];
     const double* v = packed_.data() + packed_shape_[k].offset;  // x, y, z per vertex
@@ -213,13 +214,12 @@ double ContactPipeline::gap_along(const FloeSoA& floes, std::size_t i, std::size
       for (int i = 0; i < packed_shape_[k].vertices; ++i, v += 3)
         m = std::max(m, Vec3(v[0], v[1], v[2]).dot(db));
     }
-    return Vec3(floes.x[k], floes.y[k], floes.z[k]).dot(d) + m;
+    return pose.position.dot(d) + m;
   };
   return -support(j, -n) - support(i, n);  // min_B n.b - max_A n.a
 }
 
-void ContactPipeline::narrow_range(const FloeSoA& floes, double dt_s, std::size_t begin,
-                                   std::size_t end, Worker& w) {
+void ContactPipeline::narrow_range(double dt_s, std::size_t begin, std::size_t end, Worker& w) {
   std::uint32_t posed_i = std::numeric_limits<std::uint32_t>::max();
   core::Pose pose_a, pose_b;
   core::Twist twist_a, twist_b;
@@ -259,18 +259,18 @@ void ContactPipeline::narrow_range(const FloeSoA& floes, double dt_s, std::size_
     next = SeparatingAxis{p.i, p.j, false, Vec3::Zero()};
     while (prev != axes_prev_.end() && before(*prev, p)) ++prev;
     if (prev != axes_prev_.end() && prev->i == p.i && prev->j == p.j && prev->separated &&
-        gap_along(floes, p.i, p.j, prev->axis) > kAxisMargin) {
+        gap_along(p.i, p.j, prev->axis) > kAxisMargin) {
       next.separated = true;  // still apart along last run's axis
       next.axis = prev->axis;
       continue;
     }
     if (p.i != posed_i) {  // pairs are sorted by i: each A is posed once per run
       posed_i = p.i;
-      pose_a = floes.pose(p.i);
-      twist_a = floes.twist(p.i);
+      pose_a = kinematics_[p.i].pose;
+      twist_a = kinematics_[p.i].twist;
       posed_a = &posed(p.i, pose_a);
     }
-    pose_b = floes.pose(p.j);
+    pose_b = kinematics_[p.j].pose;
     const core::PosedPolyhedron* posed_b = &w.posed_b;
     if (p.j % Worker::kPoseSlots != p.i % Worker::kPoseSlots) {
       posed_b = &posed(p.j, pose_b);
@@ -289,7 +289,7 @@ void ContactPipeline::narrow_range(const FloeSoA& floes, double dt_s, std::size_
       }
       continue;
     }
-    twist_b = floes.twist(p.j);
+    twist_b = kinematics_[p.j].twist;
     const BodyState a{&pose_a, &twist_a, mass_kg_[p.i], radius_m_[p.i]};
     const BodyState b{&pose_b, &twist_b, mass_kg_[p.j], radius_m_[p.j]};
     const ContactKinematics kin = contact_kinematics(cp, a, b, dt_s);
@@ -307,9 +307,8 @@ void ContactPipeline::narrow_range(const FloeSoA& floes, double dt_s, std::size_
   }
 }
 
-void ContactPipeline::hull_range(const FloeSoA& floes, std::size_t h, const core::Pose& pose,
-                                 const core::Twist& twist, double dt_s, std::size_t begin,
-                                 std::size_t end, Worker& w) {
+void ContactPipeline::hull_range(std::size_t h, const core::Pose& pose, const core::Twist& twist,
+                                 double dt_s, std::size_t begin, std::size_t end, Worker& w) {
   const HullContactModel& hull = hulls_[h];
   const auto hull_id = static_cast<std::uint32_t>(shapes_.size() + h);
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -317,8 +316,8 @@ void ContactPipeline::hull_range(const FloeSoA& floes, std::size_t h, const core
   w.hull_results.clear();
   for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t i = hull_candidates_[k];
-    const core::Pose floe_pose = floes.pose(i);
-    const core::Twist floe_twist = floes.twist(i);
+    const core::Pose& floe_pose = kinematics_[i].pose;
+    const core::Twist& floe_twist = kinematics_[i].twist;
     // The floe's bounding box in the hull frame (a cube around its sphere) selects the panels.
     const Vec3 c = pose.to_body(floe_pose.position);
     const Vec3 r = Vec3::Constant(radius_m_[i]);
@@ -395,6 +394,7 @@ void ContactPipeline::run(const FloeSoA& floes, std::span<const core::Pose> hull
     sy_[k] = floes.y[i];
     sz_[k] = floes.z[i];
     sr_[k] = radius_m_[i];
+    kinematics_[i] = FloeKinematics{floes.pose(i), floes.twist(i)};
   }
   timers_.pose_s += seconds_since(t0);
   t0 = Clock::now();
@@ -413,7 +413,7 @@ void ContactPipeline::run(const FloeSoA& floes, std::span<const core::Pose> hull
   t0 = Clock::now();
   axes_next_.resize(pairs_.size());
   parallel(pairs_.size(),
-           [&](std::size_t b, std::size_t e, Worker& w) { narrow_range(floes, dt_s, b, e, w); });
+           [&](std::size_t b, std::size_t e, Worker& w) { narrow_range(dt_s, b, e, w); });
   axes_prev_.swap(axes_next_);
   // Only contacts are kept; workers hold contiguous pair ranges, so concatenating their lists in
   // worker order keeps the (i, j) order.
@@ -440,7 +440,7 @@ void ContactPipeline::run(const FloeSoA& floes, std::span<const core::Pose> hull
         hull_candidates_.push_back(static_cast<std::uint32_t>(i));
     }
     parallel(hull_candidates_.size(), [&](std::size_t b, std::size_t e, Worker& w) {
-      hull_range(floes, h, hull_poses[h], hull_twists[h], dt_s, b, e, w);
+      hull_range(h, hull_poses[h], hull_twists[h], dt_s, b, e, w);
     });
     // Workers hold contiguous candidate ranges: concatenated in worker order, floe order.
     const std::size_t used = threads_ == 1 || hull_candidates_.size() < kMinParallelItems

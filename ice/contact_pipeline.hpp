@@ -149,7 +149,7 @@ class ContactPipeline {
   };
   // Gap along the global axis n between floes i and j (> 0: proven apart) from the body-frame
   // vertices and the poses: no posing of the full polyhedra.
-  double gap_along(const FloeSoA& floes, std::size_t i, std::size_t j, const core::Vec3& n) const;
+  double gap_along(std::size_t i, std::size_t j, const core::Vec3& n) const;
   // Committed history of a floe-floe pair in contact at the last commit (A = floe i < j), kept in
   // (i, j) order: the candidate pairs come sorted the same way, so a merge join finds it (no
   // hashing, no stale sweep: commit rewrites the list from the contacts in pair order).
@@ -187,11 +187,9 @@ class ContactPipeline {
 
   void run(const FloeSoA& floes, std::span<const core::Pose> hull_poses,
            std::span<const core::Twist> hull_twists, double dt_s, ContactOutput& out);
-  void narrow_range(const FloeSoA& floes, double dt_s, std::size_t begin, std::size_t end,
-                    Worker& w);
-  void hull_range(const FloeSoA& floes, std::size_t hull, const core::Pose& pose,
-                  const core::Twist& twist, double dt_s, std::size_t begin, std::size_t end,
-                  Worker& w);
+  void narrow_range(double dt_s, std::size_t begin, std::size_t end, Worker& w);
+  void hull_range(std::size_t hull, const core::Pose& pose, const core::Twist& twist, double dt_s,
+                  std::size_t begin, std::size_t end, Worker& w);
   void parallel(std::size_t n, const std::function<void(std::size_t, std::size_t, Worker&)>& f);
   void worker_loop(std::size_t id);
 
@@ -207,6 +205,14 @@ class ContactPipeline {
   std::vector<FloePairHistory> floe_history_, floe_history_next_;  // floe pairs, (i, j) order
   VerletListBroadphase broadphase_;        // the grid, reused while the floes stay within its skin
   std::vector<double> sx_, sy_, sz_, sr_;  // sphere SoA
+  // Each active floe's pose (quaternion normalised once) and twist for this run, by floe id: a
+  // pair reads its floes from two records instead of 13 scattered arrays, which is what keeps
+  // the cost per floe-step flat at N = 100 000, where the states no longer fit in the caches.
+  struct FloeKinematics {
+    core::Pose pose;
+    core::Twist twist;
+  };
+  std::vector<FloeKinematics> kinematics_;
   std::vector<CandidatePair> pairs_;
   std::vector<SeparatingAxis> axes_prev_, axes_next_;  // last run's pairs; this run's (per pair)
   std::vector<PairResult> results_;  // floe-floe contacts of the last run, in (i, j) order
