@@ -74,20 +74,28 @@ struct RunOutcome {
   long steps = 0;
   double t = 0.0, wall = 0.0;
   core::IntegratorStats stats;
-  std::vector<double> tension;  // top tension every kSampleInterval_s
+  std::vector<double> tension;  // top tension every kSampleInterval_s after the start
+  std::vector<double> x;        // the state at t
 };
 
-RunOutcome run_once(core::System& sys, const core::IntegratorSettings& s, double seconds) {
+// Integrates `sys` from state x at time t0 for `seconds`, through Integrator::start (the path
+// every run and restart takes), sampling the top tension at t0 + k kSampleInterval_s.
+RunOutcome run_once(core::System& sys, const core::IntegratorSettings& s, double t0,
+                    std::vector<double> x, double seconds) {
+  if (x.size() != sys.state_size())
+    throw core::RunError("cable benchmark: the handed-over state has " + std::to_string(x.size()) +
+                         " values, the system " + std::to_string(sys.state_size()));
   core::Integrator integ(sys, s);
-  std::vector<double> x(sys.state_size());
-  sys.initial_state(x);
-  integ.start(0.0, x);
+  integ.start(t0, x);
   std::size_t port = 0;
   const auto& ports = sys.block(0).output_ports();
   for (std::size_t k = 0; k < ports.size(); ++k)
     if (ports[k].name == "top_tension") port = ports[k].offset;
   RunOutcome r;
-  const auto t0 = std::chrono::steady_clock::now();
+  r.t = t0;
+  const double t_end = t0 + seconds;
+  const auto sample_time = [t0](long k) { return t0 + static_cast<double>(k) * kSampleInterval_s; };
+  const auto clock0 = std::chrono::steady_clock::now();
   const auto samples = static_cast<long>(std::floor(seconds / kSampleInterval_s + 1e-9));
   if (!s.fixed_step()) {
     // Adaptive: steps end where the error control puts them (stop time only at the end); the
@@ -95,22 +103,23 @@ RunOutcome run_once(core::System& sys, const core::IntegratorSettings& s, double
     // kSampleInterval_s and cut the steps that straddle a sample short).
     std::vector<double> xs(x.size());
     long k = 1;
-    while (r.t < seconds - 1e-12) {
-      r.t = integ.step(seconds, x);
-      for (; k <= samples && static_cast<double>(k) * kSampleInterval_s <= r.t + 1e-12; ++k) {
-        const double ts = std::min(r.t, static_cast<double>(k) * kSampleInterval_s);
+    while (r.t < t_end - 1e-12) {
+      r.t = integ.step(t_end, x);
+      for (; k <= samples && sample_time(k) <= r.t + 1e-12; ++k) {
+        const double ts = std::min(r.t, sample_time(k));
         integ.interpolate(ts, xs);
         sys.evaluate_outputs(ts, xs);
         r.tension.push_back(sys.outputs_of(0)[port]);
       }
     }
-    r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
     r.stats = integ.stats();
     r.steps = r.stats.steps;
+    r.x = std::move(x);
     return r;
   }
   for (long k = 1; k <= samples + 1; ++k) {
-    const double t_out = std::min(seconds, static_cast<double>(k) * kSampleInterval_s);
+    const double t_out = std::min(t_end, sample_time(k));
     while (r.t < t_out - 1e-12) {
       r.t = integ.step(t_out, x);
       ++r.steps;
@@ -119,11 +128,29 @@ RunOutcome run_once(core::System& sys, const core::IntegratorSettings& s, double
       sys.evaluate_outputs(r.t, x);
       r.tension.push_back(sys.outputs_of(0)[port]);
     }
-    if (t_out >= seconds) break;
+    if (t_out >= t_end) break;
   }
-  r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
   r.stats = integ.stats();
+  r.x = std::move(x);
   return r;
+}
+
+// The accuracy reference (and the settling phase's method): a fixed step with tight Newton
+// tolerances, the Newton matrix never refreshed, every implicit stage derivative evaluated.
+core::IntegratorSettings reference_settings(core::IntegratorSettings s, std::string method,
+                                            double step_s) {
+  s.method = std::move(method);
+  s.cvode_implicit_jacobian = false;
+  s.max_order = 0;
+  s.max_step_s = 0.0;
+  s.step_s = step_s;
+  s.relative_tolerance = 1e-9;
+  s.absolute_tolerance = 1e-11;
+  s.absolute_tolerances.clear();
+  s.deduce_implicit_rhs = false;
+  s.jacobian_refresh_iteration = 0;
+  return s;
 }
 
 double rms(const std::vector<double>& v) {
@@ -142,6 +169,8 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
                                          const CableBenchmarkOptions& options) {
   if (segments < 1) throw core::InputError("--nodes: expected at least 1 segment");
   if (!(seconds > 0)) throw core::InputError("--seconds: expected a positive number");
+  if (!(options.settle_s >= 0 && std::isfinite(options.settle_s)))
+    throw core::InputError("--settle: expected a non-negative duration in seconds");
   CableParams p;
   CableSection rope;  // a 14 mm polysteel-like pot rope
   rope.segments = segments;
@@ -158,9 +187,16 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
   p.top_position_m = {0, 0, 2.0};
   p.bottom_position_m = {0, 0, -98.0};
   auto sea = std::make_shared<RegularWave>(1.5, 8.0);
-  core::System sys;
-  sys.add(std::make_unique<CableBlock>("cable", p, sea));
-  sys.finalize();
+  // One system per run: each block sees the handed-over state first, with no per-time
+  // workspace (the water at the nodes, CableBlock::load_implicit_nodes) left from another run.
+  const auto make_system = [&] {
+    auto made = std::make_unique<core::System>();
+    made->add(std::make_unique<CableBlock>("cable", p, sea));
+    made->finalize();
+    return made;
+  };
+  const auto timed_system = make_system();
+  core::System& sys = *timed_system;
   core::IntegratorSettings s;
   s.method = options.method;
   s.block_stage_solvers = options.block_stage_solvers;
@@ -213,17 +249,38 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
       throw core::InputError("--step: " + std::to_string(s.step_s) + " s exceeds the stable step " +
                              std::to_string(limit) + " s (" + reason + ")");
   }
-  const RunOutcome run = run_once(sys, s, seconds);
+  // The settling phase (untimed): from the straight, unstretched line at t = 0 for settle_s
+  // with the reference's method (below) at the adaptive runs' reference step, so the settled
+  // state is the same whatever the timed method. Its end state and time are where the timed
+  // run and the reference start.
+  std::vector<double> x0(sys.state_size());
+  sys.initial_state(x0);
+  double t0 = 0.0;
+  long settle_steps = 0;
+  core::IntegratorSettings ss = reference_settings(
+      s, "imex_ark324",
+      std::min(0.9 * sys.stable_step_limit(nullptr, true), kDefaultImexStep_s) / 8);
+  ss.block_stage_solvers = true;
+  if (options.settle_s > 0) {
+    const auto settle_system = make_system();
+    RunOutcome settled = run_once(*settle_system, ss, 0.0, std::move(x0), options.settle_s);
+    t0 = settled.t;
+    settle_steps = settled.steps;
+    x0 = std::move(settled.x);
+  }
+  const RunOutcome run = run_once(sys, s, t0, x0, seconds);
   CableBenchmarkResult r;
   r.segments = segments;
   r.nodes = segments + 1;
   r.steps = run.steps;
   r.method = s.method;
   r.step_s = s.step_s;
-  r.simulated_s = run.t;
+  r.settle_s = t0;
+  r.settle_steps = settle_steps;
+  r.simulated_s = run.t - t0;
   r.wall_s = run.wall;
   r.node_steps_per_s = static_cast<double>(r.nodes) * static_cast<double>(run.steps) / run.wall;
-  r.real_time_factor = run.t / run.wall;
+  r.real_time_factor = r.simulated_s / run.wall;
   r.newton_per_step = static_cast<double>(run.stats.newton_iterations) /
                       static_cast<double>(std::max(1L, run.stats.steps));
   r.newton_failures = run.stats.newton_failures;
@@ -238,7 +295,13 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
   else
     out << " step " << s.step_s << " s";
   out << " (stable step " << limit << " s: " << reason << "), " << run.steps << " steps";
-  if (adaptive) out << " (mean " << run.t / static_cast<double>(std::max(1L, run.steps)) << " s)";
+  if (adaptive)
+    out << " (mean " << r.simulated_s / static_cast<double>(std::max(1L, run.steps)) << " s)";
+  if (t0 > 0)
+    out << ", timed from t = " << t0 << " s: settled " << options.settle_s << " s untimed ("
+        << ss.method << " step " << ss.step_s << " s, " << settle_steps << " steps)";
+  else
+    out << ", not settled (from the straight, unstretched line at t = 0)";
   out << "\n";
   out << "node-steps/s: " << r.node_steps_per_s << "\n";
   out << "real-time factor: " << r.real_time_factor << "\n";
@@ -257,19 +320,13 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
   if (options.reference) {
     // Independent of the run's own method and tolerances: imex_ark324 at a fixed step of 1/8 of
     // the fixed step (adaptive runs: of kDefaultImexStep_s) with tight Newton tolerances.
-    core::IntegratorSettings sr = s;
-    sr.method = adaptive ? "imex_ark324" : s.method;
-    sr.cvode_implicit_jacobian = false;
-    sr.max_order = 0;
-    sr.max_step_s = 0.0;
-    sr.step_s = (adaptive ? std::min(0.9 * limit, kDefaultImexStep_s) : s.step_s) / 8;
-    sr.relative_tolerance = 1e-9;
-    sr.absolute_tolerance = 1e-11;
-    sr.absolute_tolerances.clear();
-    sr.deduce_implicit_rhs = false;
-    sr.jacobian_refresh_iteration = 0;
+    // From the same settled state and time as the timed run, on a system of its own.
+    const core::IntegratorSettings sr =
+        reference_settings(s, adaptive ? "imex_ark324" : s.method,
+                           (adaptive ? std::min(0.9 * limit, kDefaultImexStep_s) : s.step_s) / 8);
     r.reference_step_s = sr.step_s;
-    const RunOutcome ref = run_once(sys, sr, seconds);
+    const auto reference_system = make_system();
+    const RunOutcome ref = run_once(*reference_system, sr, t0, x0, seconds);
     r.reference_tension_rms = rms(ref.tension);
     r.rms_relative_error =
         std::abs(r.tension_rms - r.reference_tension_rms) / r.reference_tension_rms;
@@ -278,7 +335,7 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
       if (const double e = std::abs(run.tension[k] - ref.tension[k]) / r.reference_tension_rms;
           e > r.max_relative_error) {
         r.max_relative_error = e;
-        r.max_error_time_s = static_cast<double>(k + 1) * kSampleInterval_s;
+        r.max_error_time_s = t0 + static_cast<double>(k + 1) * kSampleInterval_s;
       }
     out << "top tension rms: " << r.tension_rms << " N, reference (" << sr.method << " step "
         << sr.step_s << " s, Newton tolerances 1e-9/1e-11): " << r.reference_tension_rms

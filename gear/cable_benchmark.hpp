@@ -7,6 +7,10 @@
 // axial terms implicit) at the smaller of 0.9 x the explicit part's stable step and
 // kDefaultImexStep_s, explicit methods at 0.9 x the full stable step. Adaptive runs sample the
 // top tension from the dense output; the accuracy reference is always fixed-step imex_ark324.
+// The line starts straight and unstretched; by default it first settles for kDefaultSettle_s,
+// untimed, with the reference's method (CableBenchmarkOptions::settle_s), and the timed run and
+// the reference both start from that state and time, so the figures are those of the line
+// hanging in the waves rather than of the artificial release.
 #include <iosfwd>
 #include <string>
 
@@ -18,7 +22,9 @@ struct CableBenchmarkResult {
   long steps = 0;
   std::string method;
   double step_s = 0.0;
-  double simulated_s = 0.0;
+  double settle_s = 0.0;     // where the timed run and the reference start (0: not settled)
+  long settle_steps = 0;     // the settling phase's steps (untimed)
+  double simulated_s = 0.0;  // timed: from settle_s to settle_s + seconds
   double wall_s = 0.0;
   double node_steps_per_s = 0.0;  // nodes x steps / wall time
   double real_time_factor = 0.0;  // simulated time / wall time
@@ -33,7 +39,7 @@ struct CableBenchmarkResult {
   double tension_rms = 0.0, reference_tension_rms = 0.0;
   double rms_relative_error = 0.0;  // |rms - reference rms| / reference rms
   double max_relative_error = 0.0;  // max |T - T_ref| / reference rms
-  double max_error_time_s = 0.0;    // the sample time of that largest deviation
+  double max_error_time_s = 0.0;    // the sample time of that largest deviation (from t = 0)
 };
 
 // Adaptive defaults (N = 100, docs/gear.md): absolute tolerances 0.1 mm on the positions and
@@ -46,11 +52,19 @@ inline constexpr double kFixedRelativeTolerance = 1e-4;
 inline constexpr double kFixedAbsoluteTolerance = 1e-6;
 inline constexpr int kDefaultBdfMaxOrder = 2;
 
+// The untimed settling phase's default duration: the start's snap and its transients (233 of
+// the 494 adaptive steps of 10 s from the release) are over well before it (docs/gear.md).
+inline constexpr double kDefaultSettle_s = 10.0;
+
 struct CableBenchmarkOptions {
   std::string method = "cvode_bdf";
-  double step_s = 0.0;              // fixed step (0: chosen as above); adaptive: initial step
-  double max_step_s = 0.0;          // adaptive: largest step (0: 0.9 x the explicit part's)
-  bool reference = true;            // also run the 1/8-step reference (not timed)
+  double step_s = 0.0;      // fixed step (0: chosen as above); adaptive: initial step
+  double max_step_s = 0.0;  // adaptive: largest step (0: 0.9 x the explicit part's)
+  bool reference = true;    // also run the 1/8-step reference (not timed)
+  // Untimed settling from the straight, unstretched line (0: none, the timed run starts there):
+  // fixed-step imex_ark324 at min(0.9 x the explicit part's stable step, kDefaultImexStep_s) / 8
+  // with the reference's tight Newton tolerances, whatever the timed method.
+  double settle_s = kDefaultSettle_s;
   bool block_stage_solvers = true;  // false: DQ band fallback for the Newton systems
   // The tolerances (0: the defaults above). Fixed-step IMEX: the Newton iteration's only; the
   // reference always uses relative 1e-9, absolute 1e-11. 1e-4 / 1e-6 (1 um on the node

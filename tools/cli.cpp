@@ -23,10 +23,11 @@ const std::map<std::string, Command>& commands() {
       {"run", {command_run, "run a scenario and write DIR/results.h5"}},
       {"bench",
        {command_bench,
-        "throughput benchmarks: bench cable --nodes N [--seconds S] [--method M] [--step DT] "
-        "[--rtol R] [--atol A] [--atol-velocity AV] [--max-step H] [--max-order Q] "
+        "throughput benchmarks: bench cable --nodes N [--seconds S] [--settle T] [--method M] "
+        "[--step DT] [--rtol R] [--atol A] [--atol-velocity AV] [--max-step H] [--max-order Q] "
         "[--bending-stiffness EI] [--dq-band] [--no-reference] [--evaluate-stage-rhs] "
-        "[--jacobian-refresh K] (default cvode_bdf, adaptive; --step DT: imex_ark324 at DT); "
+        "[--jacobian-refresh K] (default cvode_bdf, adaptive; --step DT: imex_ark324 at DT; "
+        "timed after T s of untimed settling, default 10); "
         "bench contact --floes N ..."}},
       {"check", {command_check, "validate a scenario and print it fully resolved; runs nothing"}},
       {"hydro",
@@ -70,12 +71,13 @@ void print_help() {
       "  icesim sweep FILE --emit-slurm [--out DIR] | --case-index I [--out DIR] | --summarize\n"
       "  icesim water-entry RESULTS.h5 [--cable NAME] [--after T] [--fraction F] [--bins N]\n"
       "               [--json]\n"
-      "  icesim bench cable --nodes N [--seconds S] [--method M] [--step DT] [--dq-band] "
-      "[--no-reference]\n"
+      "  icesim bench cable --nodes N [--seconds S] [--settle T] [--method M] [--step DT]\n"
+      "               [--dq-band] [--no-reference]\n"
       "               [--rtol R] [--atol A] [--atol-velocity AV] [--max-step H] [--max-order Q]\n"
       "               [--bending-stiffness EI] [--evaluate-stage-rhs] [--jacobian-refresh K]\n"
       "               (default method cvode_bdf with adaptive steps; --step DT alone: the\n"
-      "               fixed-step imex_ark324 at DT)\n"
+      "               fixed-step imex_ark324 at DT; timed after T s, default 10, of untimed\n"
+      "               settling from the straight line, 0: from the release)\n"
       "  icesim bench contact --floes N --concentration C [--steps S] [--threads T]\n\n"
       "options:\n"
       "  --help     this text        --version  the version and git revision\n\n"

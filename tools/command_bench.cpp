@@ -1,6 +1,6 @@
-// icesim bench cable --nodes N [--seconds S] [--method M] [--step DT] [--rtol R] [--atol A]
-//   [--atol-velocity AV] [--max-step H] [--max-order Q] [--bending-stiffness EI] [--dq-band]
-//   [--no-reference] [--evaluate-stage-rhs] [--jacobian-refresh K]
+// icesim bench cable --nodes N [--seconds S] [--settle T] [--method M] [--step DT] [--rtol R]
+//   [--atol A] [--atol-velocity AV] [--max-step H] [--max-order Q] [--bending-stiffness EI]
+//   [--dq-band] [--no-reference] [--evaluate-stage-rhs] [--jacobian-refresh K]
 // icesim bench contact --floes N --concentration C [--steps S] [--threads T]
 // Throughput benchmarks of the hot loops, printed as figures (never asserted in tests).
 #include <cmath>
@@ -17,16 +17,20 @@ namespace icesim::tools {
 namespace {
 
 int bench_cable(const std::vector<std::string>& args) {
-  Options opt(args,
-              {"--nodes", "--seconds", "--method", "--step", "--rtol", "--atol", "--atol-velocity",
-               "--max-step", "--max-order", "--bending-stiffness", "--jacobian-refresh"},
-              {"--dq-band", "--no-reference", "--evaluate-stage-rhs"});
+  Options opt(
+      args,
+      {"--nodes", "--seconds", "--settle", "--method", "--step", "--rtol", "--atol",
+       "--atol-velocity", "--max-step", "--max-order", "--bending-stiffness", "--jacobian-refresh"},
+      {"--dq-band", "--no-reference", "--evaluate-stage-rhs"});
   if (!opt.positional().empty())
     throw UsageError{"unexpected argument '" + opt.positional()[0] + "'"};
   const long segments = opt.integer("--nodes", 100);
   const double seconds = opt.number("--seconds", 10.0);
   if (segments < 2 || segments > 100000) throw UsageError{"--nodes: expected 2 to 100000 segments"};
   if (!(seconds > 0)) throw UsageError{"--seconds: expected a positive simulated duration"};
+  // Untimed settling before the timed run (0: the timed run starts from the release).
+  const double settle = opt.number("--settle", gear::kDefaultSettle_s);
+  if (!(settle >= 0)) throw UsageError{"--settle: expected a non-negative duration in seconds"};
   const double step = opt.number("--step", 0.0);
   if (step < 0) throw UsageError{"--step: expected a positive step in seconds"};
   gear::CableBenchmarkOptions o;
@@ -41,6 +45,7 @@ int bench_cable(const std::vector<std::string>& args) {
   const long order = opt.integer("--max-order", 0);
   if (order < 0 || order > 5) throw UsageError{"--max-order: expected 1 to 5 (0: the default)"};
   o.max_order = static_cast<int>(order);
+  o.settle_s = settle;
   o.reference = !opt.flag("--no-reference");
   o.block_stage_solvers = !opt.flag("--dq-band");
   o.deduce_implicit_rhs = !opt.flag("--evaluate-stage-rhs");
