@@ -286,6 +286,7 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
   r.newton_failures = run.stats.newton_failures;
   r.linear_setups = run.stats.linear_setups;
   r.tension_rms = rms(run.tension);
+  r.tension = run.tension;
   out << "cable: " << segments << " segments, " << r.nodes << " nodes, EI "
       << options.bending_stiffness_n_m2 << " N m^2, " << s.method;
   if (cvode) out << " (max order " << s.max_order << ")";
@@ -328,6 +329,7 @@ CableBenchmarkResult run_cable_benchmark(int segments, double seconds, std::ostr
     const auto reference_system = make_system();
     const RunOutcome ref = run_once(*reference_system, sr, t0, x0, seconds);
     r.reference_tension_rms = rms(ref.tension);
+    r.reference_tension = ref.tension;
     r.rms_relative_error =
         std::abs(r.tension_rms - r.reference_tension_rms) / r.reference_tension_rms;
     const std::size_t m = std::min(ref.tension.size(), run.tension.size());

@@ -13,6 +13,7 @@
 // hanging in the waves rather than of the artificial release.
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 namespace icesim::gear {
 
@@ -40,6 +41,9 @@ struct CableBenchmarkResult {
   double rms_relative_error = 0.0;  // |rms - reference rms| / reference rms
   double max_relative_error = 0.0;  // max |T - T_ref| / reference rms
   double max_error_time_s = 0.0;    // the sample time of that largest deviation (from t = 0)
+  // The top tension samples (N) at settle_s + k kSampleInterval_s, k = 1, 2, ..., of the timed
+  // run and of the reference (empty when it is not run).
+  std::vector<double> tension, reference_tension;
 };
 
 // Adaptive defaults (N = 100, docs/gear.md): absolute tolerances 0.1 mm on the positions and

@@ -64,6 +64,37 @@ TEST(CliBenchCable, DefaultIsAdaptiveBdfAndStepSelectsTheFixedImexMethod) {
   EXPECT_GT(figure(ark.out, "real-time factor: "), 0.0) << ark.out;
 }
 
+TEST(CliBenchCable, SettlesUntimedThenTimesAndComparesFromTheSettledState) {
+  const auto dir = testing::scratch_dir("bench-cable-settle");
+  const testing::CliResult r =
+      testing::run_icesim("bench cable --nodes 10 --settle 0.5 --seconds 0.5", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("timed from t = 0.5 s: settled 0.5 s untimed (imex_ark324 step 0.00625 s"),
+            std::string::npos)
+      << r.out;
+  // The timed method against the reference over (0.5, 1] s (measured: RMS error 3.2e-3, largest
+  // deviation 0.56 % of the RMS). The exact handover of the settled state and time is tested in
+  // tests/gear/test_cable_benchmark_settle.cpp.
+  EXPECT_LT(figure(r.out, "rms error "), 2e-2) << r.out;
+  EXPECT_LT(figure(r.out, "max error "), 0.05) << r.out;
+  // Sample times run from the settled start: the largest deviation lies in (0.5, 1] s.
+  const double t = figure(r.out, "of the rms (at t = ");
+  EXPECT_GT(t, 0.55) << r.out;
+  EXPECT_LE(t, 1.0 + 1e-9) << r.out;
+  const testing::CliResult none =
+      testing::run_icesim("bench cable --nodes 10 --settle 0 --seconds 0.5 --no-reference", dir);
+  ASSERT_EQ(none.status, 0) << none.err;
+  EXPECT_NE(none.out.find("not settled"), std::string::npos) << none.out;
+  EXPECT_EQ(none.out.find("settled 0"), std::string::npos) << none.out;
+  for (const std::string bad : {"-1", "ten", "nan"}) {
+    const testing::CliResult b =
+        testing::run_icesim("bench cable --nodes 10 --seconds 0.5 --settle " + bad, dir);
+    EXPECT_EQ(b.status, 2) << bad;
+    EXPECT_NE(b.err.find("--settle"), std::string::npos) << b.err;
+    EXPECT_TRUE(b.out.empty()) << b.out;
+  }
+}
+
 TEST(CliBenchCable, BadMaxOrderExitsTwo) {
   const auto dir = testing::scratch_dir("bench-cable-bad-order");
   const testing::CliResult r =
