@@ -31,7 +31,8 @@ TEST(CliBenchCable, DeducedStageDerivativesSaveThreeEvaluationsPerStep) {
   }
   const std::string key = "right-hand-side evaluations per step (explicit + implicit): ";
   const double e = figure(evaluated.out, key), d = figure(deduced.out, key);
-  // imex_ark324 has 3 implicit stages: one evaluation fewer each (measured 15.596 and 12.596:
+  // imex_ark324 has 3 implicit stages: one evaluation fewer each (measured 14.125 and 11.125
+  // after the default 10 s of settling, 15.596 and 12.596 from the release:
   // the Newton counts agree here; bound 0.1 should a halving move between the runs).
   EXPECT_NEAR(e - d, 3.0, 0.1) << evaluated.out << deduced.out;
   // The refresh (default: before a stage's 5th solve) adds Jacobian setups, never evaluations.
@@ -46,11 +47,12 @@ TEST(CliBenchCable, DefaultIsAdaptiveBdfAndStepSelectsTheFixedImexMethod) {
   ASSERT_EQ(bdf.status, 0) << bdf.err;
   EXPECT_NE(bdf.out.find("cvode_bdf (max order 2)"), std::string::npos) << bdf.out;
   EXPECT_GT(figure(bdf.out, "error test failures: "), -1.0) << bdf.out;
-  // CVODE: about one Newton iteration (one full evaluation) per step (measured 1.3-1.5 at
-  // N = 100), against ~7 for the fixed-step IMEX method.
+  // CVODE: about one Newton iteration (one full evaluation) per step (measured 1.31 here, 1.4
+  // at N = 100), against ~6-7 for the fixed-step IMEX method.
   EXPECT_LT(figure(bdf.out, "newton iterations per step: "), 3.0) << bdf.out;
-  // Against the fixed-step reference (N = 10, 2 s: measured RMS error 4.6e-3, largest deviation
-  // 2.6 % of the RMS); a broken dense output or misplaced samples give tens of percent.
+  // Against the fixed-step reference (N = 10, 2 s after the default 10 s of settling: measured
+  // RMS error 4.4e-4, largest deviation 0.74 % of the RMS; from the release, --settle 0: 4.6e-3,
+  // 2.6 %); a broken dense output or misplaced samples give tens of percent.
   EXPECT_LT(figure(bdf.out, "rms error "), 2e-2) << bdf.out;
   EXPECT_LT(figure(bdf.out, "max error "), 0.1) << bdf.out;
   const testing::CliResult fixed =
