@@ -56,8 +56,9 @@ inline constexpr double kFixedRelativeTolerance = 1e-4;
 inline constexpr double kFixedAbsoluteTolerance = 1e-6;
 inline constexpr int kDefaultBdfMaxOrder = 2;
 
-// The untimed settling phase's default duration: the start's snap and its transients (233 of
-// the 494 adaptive steps of 10 s from the release) are over well before it (docs/gear.md).
+// The untimed settling phase's default duration: past the start's snap and transients (233 of
+// the 494 adaptive steps of 10 s from the release); after it the steps per simulated second
+// match the later part of a long run from the release (docs/gear.md).
 inline constexpr double kDefaultSettle_s = 10.0;
 
 struct CableBenchmarkOptions {
