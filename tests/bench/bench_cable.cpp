@@ -1,6 +1,8 @@
 // Cable throughput: a 100 m pot line of N segments hanging in regular waves, the benchmark's
 // default method (adaptive cvode_bdf, order <= 2, with the cable's own block solver;
-// gear/cable_benchmark.cpp). Reports node-steps per second and the real-time factor as counters.
+// gear/cable_benchmark.cpp), timed after the default untimed settling (10 s simulated). Reports
+// node-steps per second and the real-time factor of the timed run as counters; the iteration
+// time also includes the settling.
 #include <benchmark/benchmark.h>
 
 #include <sstream>
