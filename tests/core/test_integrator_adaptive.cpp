@@ -11,48 +11,12 @@
 #include "core/errors.hpp"
 #include "core/integrator.hpp"
 #include "core/system.hpp"
+#include "tests/verification/stiff_relaxation.hpp"
 
 namespace icesim {
 namespace {
 
-// A rotation y1' = -y2, y2' = y1 (explicit) driving a stiff relaxation y3' = -k (y3 - y1)
-// (implicit), started off its slow manifold by d: y3 = (k^2 cos t + k sin t) / (k^2 + 1)
-// + d e^{-kt} (the forced linear ODE's particular solution plus the homogeneous one; the
-// Prothero-Robinson type of test, Hairer & Wanner 1996 sec. IV.15). The transient lasts ~1/k,
-// then everything varies on the time scale 1.
-class RelaxationWithTransient final : public core::Block {
- public:
-  RelaxationWithTransient(double k, double d) : Block("stiff"), k_(k), d_(d) {
-    y_ = declare_state("y", 3, "1");
-  }
-  void initial_state(core::StateView x) const override {
-    for (int i = 0; i < 3; ++i) x[y_][static_cast<std::size_t>(i)] = exact(i, 0.0);
-  }
-  void derivatives(const core::StepContext&, core::ConstStateView x,
-                   core::StateView dx) const override {
-    const auto y = x[y_];
-    dx[y_][0] = -y[1];
-    dx[y_][1] = y[0];
-    dx[y_][2] = -k_ * (y[2] - y[0]);
-  }
-  bool has_implicit_part() const override { return true; }
-  void implicit_derivatives(double, core::ConstStateView x, core::StateView dx) const override {
-    const auto y = x[y_];
-    dx[y_][0] = 0.0;
-    dx[y_][1] = 0.0;
-    dx[y_][2] = -k_ * (y[2] - y[0]);
-  }
-  std::size_t implicit_bandwidth() const override { return 2; }
-  double exact(int i, double t) const {
-    if (i == 0) return std::cos(t);
-    if (i == 1) return std::sin(t);
-    return (k_ * k_ * std::cos(t) + k_ * std::sin(t)) / (k_ * k_ + 1.0) + d_ * std::exp(-k_ * t);
-  }
-
- private:
-  double k_, d_;
-  core::StateId y_;
-};
+using verification::StiffRelaxation;
 
 constexpr double kStiffness = 1.0e4;  // 1/k = 0.1 ms; explicit methods: dt < 2.8e-4
 constexpr double kEnd_s = 3.0;
@@ -68,7 +32,7 @@ struct Outcome {
 Outcome run(const std::string& method, double tol, bool implicit_jacobian = false,
             int max_order = 0) {
   core::System sys;
-  auto* b = new RelaxationWithTransient(kStiffness, 0.5);
+  auto* b = new StiffRelaxation(kStiffness, 0.5);
   sys.add(std::unique_ptr<core::Block>(b));
   sys.finalize();
   core::IntegratorSettings s;
@@ -167,7 +131,7 @@ TEST(IntegratorAdaptive, CvodeWithTheImplicitPartsNewtonMatrix) {
 
 TEST(IntegratorAdaptive, PerStateAbsoluteTolerancesMustMatchTheStateSize) {
   core::System sys;
-  sys.add(std::make_unique<RelaxationWithTransient>(kStiffness, 0.5));
+  sys.add(std::make_unique<StiffRelaxation>(kStiffness, 0.5));
   sys.finalize();
   core::IntegratorSettings s;
   s.method = "imex_ark324_adaptive";

@@ -8,47 +8,14 @@
 #include "core/block.hpp"
 #include "core/integrator.hpp"
 #include "core/system.hpp"
+#include "tests/verification/stiff_relaxation.hpp"
 
 namespace icesim {
 namespace {
 
-// A rotation y1' = -y2, y2' = y1 (non-stiff, explicit) driving a stiff relaxation
-// y3' = -k (y3 - y1) (implicit). With y(0) = (1, 0, k^2 / (k^2 + 1)) the exact solution is
-// y1 = cos t, y2 = sin t, y3 = (k^2 cos t + k sin t) / (k^2 + 1) (the forced linear ODE's
-// particular solution; the homogeneous part e^{-kt} has zero weight).
-class StiffRelaxation final : public core::Block {
- public:
-  explicit StiffRelaxation(double k) : Block("stiff"), k_(k) { y_ = declare_state("y", 3, "1"); }
-  void initial_state(core::StateView x) const override {
-    x[y_][0] = 1.0;
-    x[y_][1] = 0.0;
-    x[y_][2] = k_ * k_ / (k_ * k_ + 1.0);
-  }
-  void derivatives(const core::StepContext&, core::ConstStateView x,
-                   core::StateView dx) const override {
-    const auto y = x[y_];
-    dx[y_][0] = -y[1];
-    dx[y_][1] = y[0];
-    dx[y_][2] = -k_ * (y[2] - y[0]);
-  }
-  bool has_implicit_part() const override { return true; }
-  void implicit_derivatives(double, core::ConstStateView x, core::StateView dx) const override {
-    const auto y = x[y_];
-    dx[y_][0] = 0.0;
-    dx[y_][1] = 0.0;
-    dx[y_][2] = -k_ * (y[2] - y[0]);
-  }
-  std::size_t implicit_bandwidth() const override { return 2; }
-  double exact(int i, double t) const {
-    if (i == 0) return std::cos(t);
-    if (i == 1) return std::sin(t);
-    return (k_ * k_ * std::cos(t) + k_ * std::sin(t)) / (k_ * k_ + 1.0);
-  }
-
- private:
-  double k_;
-  core::StateId y_;
-};
+// The rotation-driven stiff relaxation of tests/verification/stiff_relaxation.hpp, started on
+// its slow manifold (no transient): y1 = cos t, y2 = sin t, y3 = (k^2 cos t + k sin t) / (k^2 + 1).
+using verification::StiffRelaxation;
 
 // y' = -y, explicit only: its rows of the Newton matrix are identity.
 class Decay final : public core::Block {
