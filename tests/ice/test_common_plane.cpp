@@ -307,7 +307,7 @@ TEST(CommonPlane, BatchedWarmSearchEqualsTheSequentialSearchBitForBit) {
   int contacts = 0, separated = 0, large = 0;
   for (int trial = 0; trial < 300; ++trial) {
     Pair p = make_pair(rng, rng.uniform(-0.05, 0.1));
-    if (trial % 3 == 2) {  // general polyhedra: the hulls of 24 random points on a sphere (44 faces)
+    if (trial % 3 == 2) {  // general polyhedra: hulls of 24 points on a sphere (44 faces)
       std::vector<Vec3> pts_a, pts_b;
       for (int k = 0; k < 24; ++k) pts_a.push_back(1.5 * rng.unit_vector());
       for (int k = 0; k < 24; ++k) pts_b.push_back(1.5 * rng.unit_vector());
