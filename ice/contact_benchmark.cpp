@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/huge_page_allocator.hpp"
 #include "ice/contact_pipeline.hpp"
 #include "ice/floe_field_generator.hpp"
 #include "ice/floe_shape.hpp"
@@ -75,8 +76,10 @@ ContactBenchmarkResult run_contact_benchmark(std::size_t n_floes, double concent
   std::vector<core::ConvexPolyhedron> shapes;
   std::vector<double> mass(n), c33(n), z_eq(n);
   std::vector<Mat3> inertia(n), c_rot(n);
-  std::vector<double> x(n), y(n), z(n), qw(n, 1.0), qx(n, 0.0), qy(n, 0.0), qz(n, 0.0);
-  std::vector<double> vx(n), vy(n), vz(n, 0.0), wx(n, 0.0), wy(n, 0.0), wz(n, 0.0);
+  // States in huge pages, as a simulation's large state vectors are (core/huge_page_allocator).
+  using States = core::HugePageVector<double>;
+  States x(n), y(n), z(n), qw(n, 1.0), qx(n, 0.0), qy(n, 0.0), qz(n, 0.0);
+  States vx(n), vy(n), vz(n, 0.0), wx(n, 0.0), wy(n, 0.0), wz(n, 0.0);
   shapes.reserve(n);
   std::mt19937_64 rng(12345);
   auto uniform = [&](double a, double b) { return a + (b - a) * uniform01(rng()); };

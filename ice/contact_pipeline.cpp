@@ -34,8 +34,9 @@ ContactPipeline::ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes
                                  std::vector<double> floe_mass_kg,
                                  std::vector<core::Mat3> floe_inertia_kg_m2,
                                  ContactSettings settings, int threads)
-    : shapes_(std::move(floe_shapes)),
-      mass_kg_(std::move(floe_mass_kg)),
+    : shapes_(std::make_move_iterator(floe_shapes.begin()),
+              std::make_move_iterator(floe_shapes.end())),
+      mass_kg_(floe_mass_kg.begin(), floe_mass_kg.end()),
       inertia_(std::move(floe_inertia_kg_m2)),
       settings_(std::move(settings)),
       // Small at first so that lookups stay in cache; it grows with the contacts, not the floes.
@@ -63,6 +64,10 @@ ContactPipeline::ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes
     radius_m_[i] = r;
   }
   packed_shape_.resize(n);
+  std::size_t packed_size = 0;
+  for (const core::ConvexPolyhedron& sh : shapes_)
+    packed_size += 3 * sh.num_vertices() + 4 * sh.num_faces() + 3 * sh.edge_directions().size();
+  packed_.reserve(packed_size);
   for (std::size_t i = 0; i < n; ++i) {
     const core::ConvexPolyhedron& sh = shapes_[i];
     PackedShape& ps = packed_shape_[i];

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/convex_polyhedron.hpp"
+#include "core/huge_page_allocator.hpp"
 #include "core/triangle_mesh.hpp"
 #include "core/types.hpp"
 #include "ice/broadphase.hpp"
@@ -52,7 +53,8 @@ struct FloeSoA {
 // (N m), global frame. Per hull: wrench in the global frame, moment about the hull's
 // pose.position.
 struct ContactOutput {
-  std::vector<double> fx, fy, fz, tx, ty, tz;
+  // In huge pages: at N = 100 000 the reduction writes them by floe id (core/huge_page_allocator).
+  core::HugePageVector<double> fx, fy, fz, tx, ty, tz;
   std::vector<core::Wrench> hull_wrench;
   std::size_t floe_floe_contacts = 0;  // pairs in contact
   std::size_t floe_hull_contacts = 0;  // (floe, panel) pairs in contact
@@ -174,15 +176,15 @@ class ContactPipeline {
     // floes are posed once per run instead of once per pair. Posing is deterministic, so a cached
     // copy is bit-identical to a fresh one.
     static constexpr std::uint32_t kPoseSlots = 64;
-    std::vector<core::PosedPolyhedron> pose_cache;
+    core::HugePageVector<core::PosedPolyhedron> pose_cache;
     std::vector<std::uint32_t> pose_id;
     std::vector<std::uint64_t> pose_run;
     std::uint64_t run = 0;
     std::vector<std::uint32_t> triangles, stamp;
     std::uint32_t stamp_value = 0;
-    std::vector<PairResult> pair_results;       // this worker's floe-floe contacts, pair order
-    std::vector<PairResult> hull_results;       // this worker's hull contacts, floe order
-    std::vector<CommonPlaneResult> panel_hits;  // one floe's touching hull panels
+    core::HugePageVector<PairResult> pair_results;  // this worker's floe-floe contacts, in order
+    std::vector<PairResult> hull_results;           // this worker's hull contacts, floe order
+    std::vector<CommonPlaneResult> panel_hits;      // one floe's touching hull panels
   };
 
   void run(const FloeSoA& floes, std::span<const core::Pose> hull_poses,
@@ -193,16 +195,17 @@ class ContactPipeline {
   void parallel(std::size_t n, const std::function<void(std::size_t, std::size_t, Worker&)>& f);
   void worker_loop(std::size_t id);
 
-  std::vector<core::ConvexPolyhedron> shapes_;
-  std::vector<double> mass_kg_;
+  // The per-floe arrays a pair reads by floe id live in huge pages (core/huge_page_allocator).
+  core::HugePageVector<core::ConvexPolyhedron> shapes_;
+  core::HugePageVector<double> mass_kg_;
   std::vector<core::Mat3> inertia_;
-  std::vector<double> radius_m_;  // bounding radius about the centre of mass
-  std::vector<PackedShape> packed_shape_;
-  std::vector<double> packed_;
+  core::HugePageVector<double> radius_m_;  // bounding radius about the centre of mass
+  core::HugePageVector<PackedShape> packed_shape_;
+  core::HugePageVector<double> packed_;
   ContactSettings settings_;
   std::vector<HullContactModel> hulls_;
-  ContactHistory history_;                                         // hull pairs
-  std::vector<FloePairHistory> floe_history_, floe_history_next_;  // floe pairs, (i, j) order
+  ContactHistory history_;                                                  // hull pairs
+  core::HugePageVector<FloePairHistory> floe_history_, floe_history_next_;  // (i, j) order
   VerletListBroadphase broadphase_;        // the grid, reused while the floes stay within its skin
   std::vector<double> sx_, sy_, sz_, sr_;  // sphere SoA
   // Each active floe's pose (quaternion normalised once) and twist for this run, by floe id: a
@@ -212,10 +215,11 @@ class ContactPipeline {
     core::Pose pose;
     core::Twist twist;
   };
-  std::vector<FloeKinematics> kinematics_;
+  core::HugePageVector<FloeKinematics> kinematics_;
   std::vector<CandidatePair> pairs_;
-  std::vector<SeparatingAxis> axes_prev_, axes_next_;  // last run's pairs; this run's (per pair)
-  std::vector<PairResult> results_;  // floe-floe contacts of the last run, in (i, j) order
+  core::HugePageVector<SeparatingAxis> axes_prev_,
+      axes_next_;                             // last run's pairs; this run's (per pair)
+  core::HugePageVector<PairResult> results_;  // floe-floe contacts of the last run, in (i, j) order
   std::vector<std::uint32_t> hull_candidates_;
   bool all_active_ = true;
   std::vector<std::uint32_t> active_;     // ascending floe ids when !all_active_

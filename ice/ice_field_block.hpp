@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "core/block.hpp"
+#include "core/huge_page_allocator.hpp"
 #include "core/water_kinematics.hpp"
 #include "hydro/floe_hydrodynamics.hpp"
 #include "ice/contact_pipeline.hpp"
@@ -130,8 +131,9 @@ class IceFieldBlock final : public core::Block {
   void read_hull_inputs(const core::StepContext& c) const;
   std::unique_ptr<ContactPipeline> contact_;
   mutable ContactOutput contact_out_;
-  mutable std::vector<double> sx_, sy_, sz_, sqw_, sqx_, sqy_, sqz_, svx_, svy_, svz_, swx_, swy_,
-      swz_;
+  // In huge pages, as the pipeline's own per-floe arrays (core/huge_page_allocator.hpp).
+  mutable core::HugePageVector<double> sx_, sy_, sz_, sqw_, sqx_, sqy_, sqz_, svx_, svy_, svz_,
+      swx_, swy_, swz_;
   mutable std::vector<core::Pose> hull_pose_;
   mutable std::vector<core::Twist> hull_twist_;
   bool has_hull_ = false;
