@@ -245,7 +245,6 @@ struct Search {
   double best_gap = -1e300;
   Vec3 best_n = Vec3::UnitX();
   // Each returns true if its candidate separates the bodies (the search can stop).
-  bool consider(const Vec3& n) { return take(n, b.min_dot(n) - a.max_dot(n)); }
   // A face normal of A: max over A is the face's own offset, one support loop is enough.
   bool consider_face_a(int f) {
     const Vec3& n = a.face_normal[f];
@@ -399,26 +398,30 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
     }
     if (batch.flush(s)) return separated(s, r);
   } else {
-    // A cold search often separates early (a pair that does not touch): one at a time.
+    // A cold search on a pair that does not touch usually ends at a face normal: those one at a
+    // time. The edge pairs (most of the candidates: 60 of a pair of octagonal prisms' 80) are
+    // batched as the warm ones are; a pair that reaches them mostly touches (a new contact),
+    // and then every candidate is evaluated anyway.
     for (int f = 0; f < a.num_faces; ++f) {
       if (s.consider_face_a(f)) return separated(s, r);
     }
     for (int f = 0; f < b.num_faces; ++f) {
       if (s.consider_face_b(f)) return separated(s, r);
     }
-    na = a.num_edge_dirs;
-    nb = b.num_edge_dirs;
-    for (int i = 0; i < na; ++i) {
-      for (int j = 0; j < nb; ++j) {
+    CandidateBatch batch;
+    for (int i = 0; i < a.num_edge_dirs; ++i) {
+      for (int j = 0; j < b.num_edge_dirs; ++j) {
         Vec3 n = a.edge_dir[i].cross(b.edge_dir[j]);
         const double len2 = n.squaredNorm();
         if (len2 < 1e-12) continue;  // parallel edges: covered by the face normals
         // Oriented from A to B by the centre-to-centre vector (Gottschalk et al. 1996).
         if (n.dot(ab) < 0.0) n = -n;
         n *= 1.0 / std::sqrt(len2);
-        if (s.consider(n)) return separated(s, r);
+        batch.add(n, CandidateBatch::kGeneral, 0.0);
+        if (batch.full() && batch.flush(s)) return separated(s, r);
       }
     }
+    if (batch.flush(s)) return separated(s, r);
   }
   const Vec3 n = s.best_n;
   std::array<double, core::kMaxPolyVertices> sa, sb;

@@ -299,6 +299,85 @@ SequentialSearch sequential_warm_search(const PosedPolyhedron& a, const PosedPol
   return s;
 }
 
+// The cold search as it would run one candidate at a time: face normals of A, reversed face
+// normals of B, then the edge pairs oriented by the centre-to-centre vector.
+SequentialSearch sequential_cold_search(const PosedPolyhedron& a, const PosedPolyhedron& b) {
+  SequentialSearch s;
+  const auto take = [&](const Vec3& n, double g) {
+    if (g > s.gap) {
+      s.gap = g;
+      s.normal = n;
+    }
+    return s.separated = g > 0.0;
+  };
+  for (int f = 0; f < a.num_faces; ++f) {
+    if (take(a.face_normal[f], b.min_dot(a.face_normal[f]) - a.face_offset[f])) return s;
+  }
+  for (int f = 0; f < b.num_faces; ++f) {
+    const Vec3 n = -b.face_normal[f];
+    if (take(n, -b.face_offset[f] - a.max_dot(n))) return s;
+  }
+  const Vec3 ab = b.centre - a.centre;
+  for (int i = 0; i < a.num_edge_dirs; ++i) {
+    for (int j = 0; j < b.num_edge_dirs; ++j) {
+      Vec3 n = a.edge_dir[i].cross(b.edge_dir[j]);
+      const double len2 = n.squaredNorm();
+      if (len2 < 1e-12) continue;
+      if (n.dot(ab) < 0.0) n = -n;
+      n *= 1.0 / std::sqrt(len2);
+      if (take(n, b.min_dot(n) - a.max_dot(n))) return s;
+    }
+  }
+  return s;
+}
+
+// The cold search, whose edge pairs are batched, gives the sequential one's normal and gap bit
+// for bit: prisms touching or apart (edge-edge separations included: corners approaching at a
+// slant), and general polyhedra, whose hundreds of edge pairs fill many batches.
+TEST(CommonPlane, BatchedColdSearchEqualsTheSequentialSearchBitForBit) {
+  testing::Rng rng(78);
+  int contacts = 0, separated = 0, edge_separated = 0, large = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Pair p = make_pair(rng, rng.uniform(-0.05, 0.1));
+    if (trial % 4 == 3) {  // general polyhedra: hulls of 24 points on a sphere (44 faces)
+      std::vector<Vec3> pts_a, pts_b;
+      for (int k = 0; k < 24; ++k) pts_a.push_back(1.5 * rng.unit_vector());
+      for (int k = 0; k < 24; ++k) pts_b.push_back(1.5 * rng.unit_vector());
+      p.a = ConvexPolyhedron::from_points(pts_a);
+      p.b = ConvexPolyhedron::from_points(pts_b);
+      p.pb.position = p.pa.position + rng.uniform(2.6, 3.1) * rng.unit_vector();
+      p.a.transform_into(p.pa, p.wa);
+      p.b.transform_into(p.pb, p.wb);
+      large += 1;
+    }
+    const SequentialSearch ref = sequential_cold_search(p.wa, p.wb);
+    const CommonPlaneResult r = common_plane(p.wa, p.wb);
+    ASSERT_EQ(r.normal.x(), ref.normal.x()) << trial;
+    ASSERT_EQ(r.normal.y(), ref.normal.y()) << trial;
+    ASSERT_EQ(r.normal.z(), ref.normal.z()) << trial;
+    if (ref.separated) {
+      ASSERT_FALSE(r.in_contact);
+      ASSERT_EQ(r.depth_m, -ref.gap);
+      ++separated;
+      // Not a face normal of either body: an edge pair separated them.
+      bool face = false;
+      for (int f = 0; f < p.wa.num_faces; ++f) face = face || ref.normal == p.wa.face_normal[f];
+      for (int f = 0; f < p.wb.num_faces; ++f) face = face || ref.normal == -p.wb.face_normal[f];
+      edge_separated += face ? 0 : 1;
+    } else {
+      // In contact the depth comes from the section's support values, not the search's gap.
+      ASSERT_NEAR(r.depth_m, -ref.gap, 1e-12);
+      contacts += r.in_contact ? 1 : 0;
+    }
+  }
+  EXPECT_GT(contacts, 150);
+  EXPECT_GT(separated, 50);
+  EXPECT_GT(edge_separated, 0);
+  EXPECT_GT(large, 50);
+  std::printf("[ measured ] cold search: %d contacts, %d separated (%d by an edge pair)\n",
+              contacts, separated, edge_separated);
+}
+
 // The batched warm search gives the sequential one's normal and gap bit for bit: touching and
 // separated pairs (the first separating candidate ends both), prisms and general polyhedra,
 // the default cone and a half-space cone whose hundreds of candidates fill many batches.
