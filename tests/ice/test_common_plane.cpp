@@ -260,17 +260,32 @@ struct SequentialSearch {
   bool separated = false;
   Vec3 normal = Vec3::UnitX();
   double gap = -1e300;
+  // Takes candidate n with gap g; true if it separates the bodies (the search ends).
+  bool take(const Vec3& n, double g) {
+    if (g > gap) {
+      gap = g;
+      normal = n;
+    }
+    return separated = g > 0.0;
+  }
 };
+
+// Replaces p's bodies by general polyhedra, hulls of 24 points on a 1.5 m sphere (44 faces), with
+// B's centre at a distance in [lo, hi] from A's in a random direction.
+void make_sphere_hull_pair(testing::Rng& rng, double lo, double hi, Pair& p) {
+  std::vector<Vec3> pts_a, pts_b;
+  for (int k = 0; k < 24; ++k) pts_a.push_back(1.5 * rng.unit_vector());
+  for (int k = 0; k < 24; ++k) pts_b.push_back(1.5 * rng.unit_vector());
+  p.a = ConvexPolyhedron::from_points(pts_a);
+  p.b = ConvexPolyhedron::from_points(pts_b);
+  p.pb.position = p.pa.position + rng.uniform(lo, hi) * rng.unit_vector();
+  p.a.transform_into(p.pa, p.wa);
+  p.b.transform_into(p.pb, p.wb);
+}
 SequentialSearch sequential_warm_search(const PosedPolyhedron& a, const PosedPolyhedron& b,
                                         const Vec3& warm, double cone) {
   SequentialSearch s;
-  const auto take = [&](const Vec3& n, double g) {
-    if (g > s.gap) {
-      s.gap = g;
-      s.normal = n;
-    }
-    return s.separated = g > 0.0;
-  };
+  const auto take = [&s](const Vec3& n, double g) { return s.take(n, g); };
   const Vec3 n0 = warm.normalized();
   if (take(n0, b.min_dot(n0) - a.max_dot(n0))) return s;
   for (int f = 0; f < a.num_faces; ++f) {
@@ -303,13 +318,7 @@ SequentialSearch sequential_warm_search(const PosedPolyhedron& a, const PosedPol
 // normals of B, then the edge pairs oriented by the centre-to-centre vector.
 SequentialSearch sequential_cold_search(const PosedPolyhedron& a, const PosedPolyhedron& b) {
   SequentialSearch s;
-  const auto take = [&](const Vec3& n, double g) {
-    if (g > s.gap) {
-      s.gap = g;
-      s.normal = n;
-    }
-    return s.separated = g > 0.0;
-  };
+  const auto take = [&s](const Vec3& n, double g) { return s.take(n, g); };
   for (int f = 0; f < a.num_faces; ++f) {
     if (take(a.face_normal[f], b.min_dot(a.face_normal[f]) - a.face_offset[f])) return s;
   }
@@ -339,15 +348,8 @@ TEST(CommonPlane, BatchedColdSearchEqualsTheSequentialSearchBitForBit) {
   int contacts = 0, separated = 0, edge_separated = 0, large = 0;
   for (int trial = 0; trial < 400; ++trial) {
     Pair p = make_pair(rng, rng.uniform(-0.05, 0.1));
-    if (trial % 4 == 3) {  // general polyhedra: hulls of 24 points on a sphere (44 faces)
-      std::vector<Vec3> pts_a, pts_b;
-      for (int k = 0; k < 24; ++k) pts_a.push_back(1.5 * rng.unit_vector());
-      for (int k = 0; k < 24; ++k) pts_b.push_back(1.5 * rng.unit_vector());
-      p.a = ConvexPolyhedron::from_points(pts_a);
-      p.b = ConvexPolyhedron::from_points(pts_b);
-      p.pb.position = p.pa.position + rng.uniform(2.6, 3.1) * rng.unit_vector();
-      p.a.transform_into(p.pa, p.wa);
-      p.b.transform_into(p.pb, p.wb);
+    if (trial % 4 == 3) {
+      make_sphere_hull_pair(rng, 2.6, 3.1, p);
       large += 1;
     }
     const SequentialSearch ref = sequential_cold_search(p.wa, p.wb);
@@ -386,16 +388,7 @@ TEST(CommonPlane, BatchedWarmSearchEqualsTheSequentialSearchBitForBit) {
   int contacts = 0, separated = 0, large = 0;
   for (int trial = 0; trial < 300; ++trial) {
     Pair p = make_pair(rng, rng.uniform(-0.05, 0.1));
-    if (trial % 3 == 2) {  // general polyhedra: hulls of 24 points on a sphere (44 faces)
-      std::vector<Vec3> pts_a, pts_b;
-      for (int k = 0; k < 24; ++k) pts_a.push_back(1.5 * rng.unit_vector());
-      for (int k = 0; k < 24; ++k) pts_b.push_back(1.5 * rng.unit_vector());
-      p.a = ConvexPolyhedron::from_points(pts_a);
-      p.b = ConvexPolyhedron::from_points(pts_b);
-      p.pb.position = p.pa.position + rng.uniform(2.5, 3.2) * rng.unit_vector();
-      p.a.transform_into(p.pa, p.wa);
-      p.b.transform_into(p.pb, p.wb);
-    }
+    if (trial % 3 == 2) make_sphere_hull_pair(rng, 2.5, 3.2, p);
     const CommonPlaneResult cold = common_plane(p.wa, p.wb);
     for (const double cone : {0.9, 0.0}) {
       const Vec3 warm = (cold.normal + rng.uniform(0.0, 0.3) * rng.unit_vector()).normalized();
