@@ -314,6 +314,18 @@ SequentialSearch sequential_warm_search(const PosedPolyhedron& a, const PosedPol
   return s;
 }
 
+// r found the reference's normal bit for bit, and when the reference separated, r is apart with
+// the same gap.
+void expect_same_search(const CommonPlaneResult& r, const SequentialSearch& ref, int trial) {
+  ASSERT_EQ(r.normal.x(), ref.normal.x()) << trial;
+  ASSERT_EQ(r.normal.y(), ref.normal.y()) << trial;
+  ASSERT_EQ(r.normal.z(), ref.normal.z()) << trial;
+  if (ref.separated) {
+    ASSERT_FALSE(r.in_contact) << trial;
+    ASSERT_EQ(r.depth_m, -ref.gap) << trial;
+  }
+}
+
 // The cold search as it would run one candidate at a time: face normals of A, reversed face
 // normals of B, then the edge pairs oriented by the centre-to-centre vector.
 SequentialSearch sequential_cold_search(const PosedPolyhedron& a, const PosedPolyhedron& b) {
@@ -354,12 +366,8 @@ TEST(CommonPlane, BatchedColdSearchEqualsTheSequentialSearchBitForBit) {
     }
     const SequentialSearch ref = sequential_cold_search(p.wa, p.wb);
     const CommonPlaneResult r = common_plane(p.wa, p.wb);
-    ASSERT_EQ(r.normal.x(), ref.normal.x()) << trial;
-    ASSERT_EQ(r.normal.y(), ref.normal.y()) << trial;
-    ASSERT_EQ(r.normal.z(), ref.normal.z()) << trial;
+    ASSERT_NO_FATAL_FAILURE(expect_same_search(r, ref, trial));
     if (ref.separated) {
-      ASSERT_FALSE(r.in_contact);
-      ASSERT_EQ(r.depth_m, -ref.gap);
       ++separated;
       // Not a face normal of either body: an edge pair separated them.
       bool face = false;
@@ -394,12 +402,8 @@ TEST(CommonPlane, BatchedWarmSearchEqualsTheSequentialSearchBitForBit) {
       const Vec3 warm = (cold.normal + rng.uniform(0.0, 0.3) * rng.unit_vector()).normalized();
       const SequentialSearch ref = sequential_warm_search(p.wa, p.wb, warm, cone);
       const CommonPlaneResult r = common_plane(p.wa, p.wb, &warm, CommonPlaneOptions{cone});
-      ASSERT_EQ(r.normal.x(), ref.normal.x()) << trial;
-      ASSERT_EQ(r.normal.y(), ref.normal.y()) << trial;
-      ASSERT_EQ(r.normal.z(), ref.normal.z()) << trial;
+      ASSERT_NO_FATAL_FAILURE(expect_same_search(r, ref, trial));
       if (ref.separated) {
-        ASSERT_FALSE(r.in_contact);
-        ASSERT_EQ(r.depth_m, -ref.gap);
         ++separated;
       } else {
         contacts += r.in_contact ? 1 : 0;
