@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -61,28 +62,52 @@ int plane_section(const PosedPolyhedron& p, const double* sv, double h, const Ve
                   const Vec3& w, P2* hull) {
   std::array<P2, core::kMaxPolyEdges> pts;
   int m = 0;
-  // Edge (e0, e1) with e0 < e1, as the shape stores it (same endpoints, same rounding).
-  const auto cut = [&](int e0, int e1) {
+  // The crossing of edge (e0, e1), e0 < e1 as the shape stores it (same endpoints, same rounding).
+  const auto emit = [&](int e0, int e1) {
     const double s0 = sv[e0] - h, s1 = sv[e1] - h;
-    if ((s0 > 0.0) != (s1 > 0.0)) {
-      const double t = s0 / (s0 - s1);
-      const double x = p.x[e0] + t * (p.x[e1] - p.x[e0]);
-      const double y = p.y[e0] + t * (p.y[e1] - p.y[e0]);
-      const double z = p.z[e0] + t * (p.z[e1] - p.z[e0]);
-      pts[m++] = P2{u.x() * x + u.y() * y + u.z() * z, w.x() * x + w.y() * y + w.z() * z};
-    }
+    const double t = s0 / (s0 - s1);
+    const double x = p.x[e0] + t * (p.x[e1] - p.x[e0]);
+    const double y = p.y[e0] + t * (p.y[e1] - p.y[e0]);
+    const double z = p.z[e0] + t * (p.z[e1] - p.z[e0]);
+    pts[m++] = P2{u.x() * x + u.y() * y + u.z() * z, w.x() * x + w.y() * y + w.z() * z};
   };
   if (const int n = p.shape->prism_sides(); n > 0) {
-    // A prism's edges by index (bottom ring k, top ring n + k): no edge-list indirection. The
-    // hull below does not depend on the order in which the crossings are found.
+    // A prism's edges by index (bottom ring k, top ring n + k). Which ring vertices lie above the
+    // plane, as bit masks: an edge crosses where its two ends differ, so only the few crossing
+    // edges are visited (a branch per edge mispredicted often). n <= 32 (kMaxPolyVertices / 2).
+    // The hull below does not depend on the order in which the crossings are found.
+    std::uint64_t bottom = 0, top = 0;
     for (int k = 0; k < n; ++k) {
-      const int lo = k + 1 < n ? k : 0, hi = k + 1 < n ? k + 1 : n - 1;
-      cut(lo, hi);
-      cut(n + lo, n + hi);
-      cut(k, n + k);
+      bottom |= std::uint64_t{sv[k] - h > 0.0} << k;
+      top |= std::uint64_t{sv[n + k] - h > 0.0} << k;
+    }
+    const std::uint64_t ring = (std::uint64_t{1} << n) - 1;
+    // Bit k set where vertex k and vertex k + 1 (mod n) differ: ring edge k crosses.
+    const auto ring_cuts = [&](std::uint64_t above) {
+      return (above ^ ((above >> 1) | (above << (n - 1)))) & ring;
+    };
+    for (std::uint64_t c = ring_cuts(bottom); c != 0; c &= c - 1) {
+      const int k = std::countr_zero(c);
+      if (k + 1 < n)
+        emit(k, k + 1);
+      else
+        emit(0, n - 1);
+    }
+    for (std::uint64_t c = ring_cuts(top); c != 0; c &= c - 1) {
+      const int k = std::countr_zero(c);
+      if (k + 1 < n)
+        emit(n + k, n + k + 1);
+      else
+        emit(n, 2 * n - 1);
+    }
+    for (std::uint64_t c = bottom ^ top; c != 0; c &= c - 1) {
+      const int k = std::countr_zero(c);
+      emit(k, n + k);
     }
   } else {
-    for (const auto& e : p.shape->edges()) cut(e[0], e[1]);
+    for (const auto& e : p.shape->edges()) {
+      if ((sv[e[0]] - h > 0.0) != (sv[e[1]] - h > 0.0)) emit(e[0], e[1]);
+    }
   }
   return convex_hull_2d(pts.data(), m, hull);
 }
@@ -338,6 +363,26 @@ struct CandidateBatch {
   }
 };
 
+// Bit f set where sign * face_normal[f] . n0 >= cone: the faces whose normal lies in the warm
+// cone (num_faces <= kMaxPolyFaces = 64).
+std::uint64_t cone_mask(const PosedPolyhedron& p, const Vec3& n0, double sign, double cone) {
+  std::uint64_t m = 0;
+  for (int f = 0; f < p.num_faces; ++f)
+    m |= std::uint64_t{sign * p.face_normal[f].dot(n0) >= cone} << f;
+  return m;
+}
+
+// The edge directions that can enter an edge-pair normal in the cone (|e . n0| <= band), in index
+// order into out; returns their count. Branch-free: every index is written, the count decides.
+int band_edges(const PosedPolyhedron& p, const Vec3& n0, double band, int* out) {
+  int k = 0;
+  for (int i = 0; i < p.num_edge_dirs; ++i) {
+    out[k] = i;
+    k += std::abs(p.edge_dir[i].dot(n0)) <= band ? 1 : 0;
+  }
+  return k;
+}
+
 }  // namespace
 
 CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& b,
@@ -368,30 +413,47 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
       return batch.full() && batch.flush(s);
     };
     if (add(n0, CandidateBatch::kGeneral, 0.0)) return separated(s, r);
-    for (int f = 0; f < a.num_faces; ++f) {
-      if (a.face_normal[f].dot(n0) >= cone &&
-          add(a.face_normal[f], CandidateBatch::kFaceA, a.face_offset[f]))
-        return separated(s, r);
+    // Each filter first computes its test for every face or edge (a loop without branches, as
+    // bit masks), then visits only the few that pass, in index order: a branch per face and
+    // edge was a large share of the mispredicted branches.
+    for (std::uint64_t m = cone_mask(a, n0, 1.0, cone); m != 0; m &= m - 1) {
+      const int f = std::countr_zero(m);
+      if (add(a.face_normal[f], CandidateBatch::kFaceA, a.face_offset[f])) return separated(s, r);
     }
-    for (int f = 0; f < b.num_faces; ++f) {
-      if (-b.face_normal[f].dot(n0) >= cone &&
-          add(-b.face_normal[f], CandidateBatch::kFaceB, b.face_offset[f]))
-        return separated(s, r);
+    for (std::uint64_t m = cone_mask(b, n0, -1.0, cone); m != 0; m &= m - 1) {
+      const int f = std::countr_zero(m);
+      if (add(-b.face_normal[f], CandidateBatch::kFaceB, b.face_offset[f])) return separated(s, r);
     }
-    for (int i = 0; i < a.num_edge_dirs; ++i) {
-      if (std::abs(a.edge_dir[i].dot(n0)) <= edge_band) ea[na++] = i;
+    na = band_edges(a, n0, edge_band, ea.data());
+    nb = band_edges(b, n0, edge_band, eb.data());
+    // B's band edges as structure of arrays, so the cone test over all of them vectorises.
+    std::array<double, core::kMaxPolyEdgeDirections> bx, by, bz;
+    for (int j = 0; j < nb; ++j) {
+      bx[j] = b.edge_dir[eb[j]].x();
+      by[j] = b.edge_dir[eb[j]].y();
+      bz[j] = b.edge_dir[eb[j]].z();
     }
-    for (int j = 0; j < b.num_edge_dirs; ++j) {
-      if (std::abs(b.edge_dir[j].dot(n0)) <= edge_band) eb[nb++] = j;
-    }
+    const double cone2 = cone * cone;
+    std::array<std::uint8_t, core::kMaxPolyEdgeDirections> keep;
     for (int i = 0; i < na; ++i) {
+      const Vec3& e = a.edge_dir[ea[i]];
+      const double ex = e.x(), ey = e.y(), ez = e.z();
+      // The products of Eigen's cross(), squaredNorm() and dot() in the same order: the same
+      // decisions as testing each candidate normal one at a time.
       for (int j = 0; j < nb; ++j) {
-        Vec3 n = a.edge_dir[ea[i]].cross(b.edge_dir[eb[j]]);
+        const double cx = ey * bz[j] - ez * by[j];
+        const double cy = ez * bx[j] - ex * bz[j];
+        const double cz = ex * by[j] - ey * bx[j];
+        const double len2 = cx * cx + cy * cy + cz * cz;
+        const double c = cx * n0.x() + cy * n0.y() + cz * n0.z();
+        // Parallel edges (covered by the face normals) and normals outside the cone drop out.
+        keep[j] = static_cast<std::uint8_t>(!(len2 < 1e-12) & !(c * c < cone2 * len2));
+      }
+      for (int j = 0; j < nb; ++j) {
+        if (keep[j] == 0) continue;
+        Vec3 n = e.cross(b.edge_dir[eb[j]]);
         const double len2 = n.squaredNorm();
-        if (len2 < 1e-12) continue;  // parallel edges: covered by the face normals
-        const double c = n.dot(n0);
-        if (c * c < cone * cone * len2) continue;  // outside the cone (tested before the sqrt)
-        if (c < 0.0) n = -n;
+        if (n.dot(n0) < 0.0) n = -n;
         n *= 1.0 / std::sqrt(len2);  // one division instead of three
         if (add(n, CandidateBatch::kGeneral, 0.0)) return separated(s, r);
       }
