@@ -217,8 +217,8 @@ class ContactPipeline {
   };
   core::HugePageVector<FloeKinematics> kinematics_;
   std::vector<CandidatePair> pairs_;
-  core::HugePageVector<SeparatingAxis> axes_prev_,
-      axes_next_;                             // last run's pairs; this run's (per pair)
+  // The separating axes of the last run's pairs, and this run's (one per pair).
+  core::HugePageVector<SeparatingAxis> axes_prev_, axes_next_;
   core::HugePageVector<PairResult> results_;  // floe-floe contacts of the last run, in (i, j) order
   std::vector<std::uint32_t> hull_candidates_;
   bool all_active_ = true;
