@@ -106,6 +106,18 @@ void ViscoelasticPlasticParams::validate(const std::string& key) const {
           "a number in [0.1354, 1] (exp(-2), critical damping, is the least a linear dashpot that "
           "never attracts gives)",
           restitution);
+  // The dashpot uses damping_ratio whenever restitution is set, so the two must belong together:
+  // a restitution assigned without set_restitution() would leave the ratio of another e (or 0, no
+  // damping at all) and silently give a different restitution.
+  if (restitution > 0.0) {
+    ViscoelasticPlasticParams expected;
+    expected.set_restitution(restitution);
+    const std::string what = "the damping ratio of the restitution " + std::to_string(restitution) +
+                             " (" + std::to_string(expected.damping_ratio) +
+                             "): set the restitution with set_restitution(), which sets both";
+    require(std::abs(damping_ratio - expected.damping_ratio) <= 1e-12, key + ".damping_ratio",
+            what.c_str(), damping_ratio);
+  }
 }
 
 void HertzMindlinParams::validate(const std::string& key) const {

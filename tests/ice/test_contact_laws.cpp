@@ -524,6 +524,31 @@ TEST(Params, ValidateNamesTheKey) {
   EXPECT_THROW(v.validate("contact.ice_ice"), core::InputError);
 }
 
+// The dashpot reads damping_ratio whenever a restitution is set: a restitution assigned directly
+// (without set_restitution) leaves the ratio at 0 (no damping at all) and is refused, naming the
+// key; set_restitution gives a consistent pair, and so does a later set_restitution to another e.
+TEST(Params, RestitutionWithoutItsDampingRatioIsRefused) {
+  ViscoelasticPlasticParams p;
+  p.restitution = 0.5;
+  try {
+    p.validate("contact.ice_ice");
+    FAIL() << "a restitution without its damping ratio was accepted";
+  } catch (const core::InputError& err) {
+    const std::string what = err.what();
+    EXPECT_NE(what.find("contact.ice_ice.damping_ratio"), std::string::npos) << what;
+    EXPECT_NE(what.find("set_restitution"), std::string::npos) << what;
+  }
+  p.set_restitution(0.5);
+  EXPECT_NO_THROW(p.validate());
+  p.restitution = 0.3;  // the ratio still belongs to 0.5
+  EXPECT_THROW(p.validate(), core::InputError);
+  p.set_restitution(0.3);
+  EXPECT_NO_THROW(p.validate());
+  p.set_restitution(1.0);  // no damping: ratio 0
+  EXPECT_EQ(p.damping_ratio, 0.0);
+  EXPECT_NO_THROW(p.validate());
+}
+
 TEST(Params, RestitutionInvertsTheNoAttractionFormula) {
   // The library's e(zeta) against this file's independent atan form (valid below 1/sqrt(2)), and
   // the inverse.
