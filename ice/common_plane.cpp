@@ -434,27 +434,30 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
       bz[j] = b.edge_dir[eb[j]].z();
     }
     const double cone2 = cone * cone;
+    // Per pair (A's band edge i, B's band edge j): the cross product, its squared length and its
+    // component along n0, computed for every j without a branch, then taken for the pairs kept.
+    // The expressions are those of Eigen's cross(), squaredNorm() and dot(), in the same order,
+    // so the candidates are bit for bit those of testing each edge pair one at a time.
+    std::array<double, core::kMaxPolyEdgeDirections> cx, cy, cz, len2, along;
     std::array<std::uint8_t, core::kMaxPolyEdgeDirections> keep;
     for (int i = 0; i < na; ++i) {
       const Vec3& e = a.edge_dir[ea[i]];
       const double ex = e.x(), ey = e.y(), ez = e.z();
-      // The products of Eigen's cross(), squaredNorm() and dot() in the same order: the same
-      // decisions as testing each candidate normal one at a time.
       for (int j = 0; j < nb; ++j) {
-        const double cx = ey * bz[j] - ez * by[j];
-        const double cy = ez * bx[j] - ex * bz[j];
-        const double cz = ex * by[j] - ey * bx[j];
-        const double len2 = cx * cx + cy * cy + cz * cz;
-        const double c = cx * n0.x() + cy * n0.y() + cz * n0.z();
+        cx[j] = ey * bz[j] - ez * by[j];
+        cy[j] = ez * bx[j] - ex * bz[j];
+        cz[j] = ex * by[j] - ey * bx[j];
+        len2[j] = cx[j] * cx[j] + cy[j] * cy[j] + cz[j] * cz[j];
+        along[j] = cx[j] * n0.x() + cy[j] * n0.y() + cz[j] * n0.z();
         // Parallel edges (covered by the face normals) and normals outside the cone drop out.
-        keep[j] = static_cast<std::uint8_t>(!(len2 < 1e-12) & !(c * c < cone2 * len2));
+        keep[j] = static_cast<std::uint8_t>(!(len2[j] < 1e-12) &
+                                            !(along[j] * along[j] < cone2 * len2[j]));
       }
       for (int j = 0; j < nb; ++j) {
         if (keep[j] == 0) continue;
-        Vec3 n = e.cross(b.edge_dir[eb[j]]);
-        const double len2 = n.squaredNorm();
-        if (n.dot(n0) < 0.0) n = -n;
-        n *= 1.0 / std::sqrt(len2);  // one division instead of three
+        Vec3 n(cx[j], cy[j], cz[j]);
+        if (along[j] < 0.0) n = -n;
+        n *= 1.0 / std::sqrt(len2[j]);  // one division instead of three
         if (add(n, CandidateBatch::kGeneral, 0.0)) return separated(s, r);
       }
     }
