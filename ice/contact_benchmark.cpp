@@ -8,6 +8,7 @@
 #include <numbers>
 #include <random>
 #include <sstream>
+#include <vector>
 
 #include "core/errors.hpp"
 #include "core/huge_page_allocator.hpp"
@@ -29,11 +30,17 @@ constexpr double kRhoIce = 900.0;
 
 }  // namespace
 
+bool ContactBenchmarkResult::pack_still_closing() const {
+  const double a = contacts_per_floe_first_tenth, b = contacts_per_floe_last_tenth;
+  return std::abs(b - a) > 0.05 * std::max(a, b);
+}
+
 std::string ContactBenchmarkResult::report() const {
   std::ostringstream o;
   o << "floe-steps/s: " << floe_steps_per_core_s << " per core (threads: " << threads << ")\n";
   o << "floes: " << floes << ", concentration: " << concentration << ", steps: " << steps
-    << ", step: " << step_s << " s, wall: " << wall_s << " s, cpu: " << cpu_s << " s\n";
+    << " (after " << settle_steps << " untimed), step: " << step_s << " s, wall: " << wall_s
+    << " s, cpu: " << cpu_s << " s\n";
   o << "ns per floe-step (per core): " << ns_per_floe_step << "\n";
   const double nf = static_cast<double>(std::max<std::size_t>(floes, 1));
   o << "candidate pairs per floe-step: " << mean_candidate_pairs / nf
@@ -43,6 +50,13 @@ std::string ContactBenchmarkResult::report() const {
   if (mean_contacts > 0.0)
     o << "ns per contact (whole step, per core): "
       << 1e9 * cpu_s / (mean_contacts * static_cast<double>(steps)) << "\n";
+  o << "contacts per floe-step in the first and last tenth of the timed steps: "
+    << contacts_per_floe_first_tenth << ", " << contacts_per_floe_last_tenth << "\n";
+  if (pack_still_closing()) {
+    o << "note: the pack was still settling while timed (its contacts per floe-step changed by "
+         "more than 5 %), so this is not the settled pack's figure; more --settle steps give "
+         "that\n";
+  }
   // Phase timers are wall-clock: shares of the wall time.
   auto pct = [&](double s) { return 100.0 * s / std::max(wall_s, 1e-300); };
   o << "time split: pose " << pct(pose_s) << " %, broadphase " << pct(broadphase_s)
@@ -53,7 +67,8 @@ std::string ContactBenchmarkResult::report() const {
 }
 
 ContactBenchmarkResult run_contact_benchmark(std::size_t n_floes, double concentration,
-                                             std::size_t steps, int threads) {
+                                             std::size_t steps, int threads,
+                                             std::size_t settle_steps) {
   if (n_floes < 2)
     throw core::InputError("--floes: expected an integer >= 2, got " + std::to_string(n_floes));
   if (steps < 1) throw core::InputError("--steps: expected an integer >= 1, got 0");
@@ -170,12 +185,15 @@ ContactBenchmarkResult run_contact_benchmark(std::size_t n_floes, double concent
   const FloeSoA soa{x, y, z, qw, qx, qy, qz, vx, vy, vz, wx, wy, wz};
   double integration_s = 0.0, commit_total_s = 0.0;
   std::size_t contacts = 0;
+  std::vector<std::size_t> contacts_per_step;  // of the timed steps
+  contacts_per_step.reserve(steps);
   auto step = [&](bool timed) {
     const auto t0 = Clock::now();
     // One pass per step: forces at the current state, committed with this step's length.
     pipe.commit(soa, {}, {}, dt, &out);
     const auto t1 = Clock::now();
     contacts += out.floe_floe_contacts;
+    if (timed) contacts_per_step.push_back(out.floe_floe_contacts);
     // Semi-implicit (symplectic) Euler: velocities first, then positions with the new velocities.
     for (std::size_t i = 0; i < n; ++i) {
       const core::Quat q(qw[i], qx[i], qy[i], qz[i]);
@@ -219,7 +237,7 @@ ContactBenchmarkResult run_contact_benchmark(std::size_t n_floes, double concent
   };
   // Settling (untimed): the pack closes its millimetre gaps under the confinement, and the
   // buffers and the history table reach their size.
-  for (int k = 0; k < 100; ++k) step(false);
+  for (std::size_t k = 0; k < settle_steps; ++k) step(false);
   pipe.reset_timers();
   contacts = 0;
   // Core-seconds are the process CPU time (all threads): on a shared machine wall time also
@@ -260,6 +278,16 @@ ContactBenchmarkResult run_contact_benchmark(std::size_t n_floes, double concent
   r.mean_contacts = static_cast<double>(contacts) / static_cast<double>(steps);
   for (std::size_t i = 0; i < n; ++i)
     r.max_heave_m = std::max(r.max_heave_m, std::abs(z[i] - z_eq[i]));
+  r.settle_steps = settle_steps;
+  // A tenth of the timed steps, at least one.
+  const std::size_t tenth = std::max<std::size_t>(1, steps / 10);
+  const auto per_floe_step = [&](std::size_t begin) {
+    std::size_t sum = 0;
+    for (std::size_t k = begin; k < begin + tenth; ++k) sum += contacts_per_step[k];
+    return static_cast<double>(sum) / (static_cast<double>(tenth) * static_cast<double>(n));
+  };
+  r.contacts_per_floe_first_tenth = per_floe_step(0);
+  r.contacts_per_floe_last_tenth = per_floe_step(steps - tenth);
   return r;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // The contact benchmark behind `icesim bench contact --floes N --concentration C [--steps S]
-// [--threads T]`: a generated field of N floes (10 m nominal, 0.5 m thick, +/-20 %) at
+// [--settle K] [--threads T]`: a generated field of N floes (10 m nominal, 0.5 m thick, +/-20 %) at
 // concentration C, compacted so that every floe touches its neighbours and held together by a
 // confining body force, in calm water with seeded random drift velocities, the
 // floes' heave, roll and pitch restored by the exact linearised calm-water hydrostatics of a
@@ -28,14 +28,25 @@ struct ContactBenchmarkResult {
   double mean_candidate_pairs = 0.0;  // per step
   double mean_contacts = 0.0;         // floe-floe contacts per step
   double max_heave_m = 0.0;           // largest |z - z_eq| at the end (sanity)
+  std::size_t settle_steps = 0;       // untimed steps before the timed ones
+  // Contacts per floe-step over the first and the last tenth of the timed steps: the pack settles
+  // for thousands of steps (docs/contact.md, "The fifth round"), and a figure taken while it
+  // still settles is not that of the settled pack.
+  double contacts_per_floe_first_tenth = 0.0, contacts_per_floe_last_tenth = 0.0;
+  // True when those differ by more than 5 % of the larger: the report then says so.
+  bool pack_still_closing() const;
 
   // Human-readable report; its first line is "floe-steps/s: X per core (threads: T)".
   std::string report() const;
 };
 
+inline constexpr std::size_t kDefaultContactSettleSteps = 100;
+
 // Throws core::InputError for floes < 2, steps < 1, threads < 1 or a concentration outside the
-// generator's range (0.01 .. 0.90).
+// generator's range (0.01 .. 0.90). settle_steps untimed steps come first (the pack closes its
+// gaps, the buffers reach their size).
 ContactBenchmarkResult run_contact_benchmark(std::size_t floes, double concentration,
-                                             std::size_t steps, int threads);
+                                             std::size_t steps, int threads,
+                                             std::size_t settle_steps = kDefaultContactSettleSteps);
 
 }  // namespace icesim::ice

@@ -2,6 +2,7 @@
 // Runs the real icesim program for end-to-end tests and captures what it prints.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -43,6 +44,13 @@ inline CliResult run_icesim(const std::string& args, const std::filesystem::path
   r.out = read_file(out);
   r.err = read_file(err);
   return r;
+}
+
+// The number after `key` in a command's output (NaN if absent): benchmark reports.
+inline double number_after(const std::string& out, const std::string& key) {
+  const auto p = out.find(key);
+  if (p == std::string::npos) return std::nan("");
+  return std::stod(out.substr(p + key.size()));
 }
 
 inline std::string example(const std::string& name) {

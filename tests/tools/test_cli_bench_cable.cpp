@@ -9,11 +9,8 @@
 namespace icesim {
 namespace {
 
-// The number after `key` in the benchmark's output (NaN if absent).
 double figure(const std::string& out, const std::string& key) {
-  const auto p = out.find(key);
-  if (p == std::string::npos) return std::nan("");
-  return std::stod(out.substr(p + key.size()));
+  return testing::number_after(out, key);
 }
 
 TEST(CliBenchCable, DeducedStageDerivativesSaveThreeEvaluationsPerStep) {
