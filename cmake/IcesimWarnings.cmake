@@ -4,10 +4,17 @@ target_compile_options(icesim_options INTERFACE
   -Wall -Wextra -Wpedantic -Werror -Wno-unknown-pragmas)
 if(ICESIM_SANITIZE)
   target_compile_options(icesim_options INTERFACE
-    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # GCC 12's flow analysis reports false maybe-uninitialized warnings inside the standard
     # library when sanitizer instrumentation is on; they stay warnings, not errors, there only.
-    -Wno-error=maybe-uninitialized)
+    # (Clang has no such option and refuses it.)
+    target_compile_options(icesim_options INTERFACE -Wno-error=maybe-uninitialized)
+  elseif(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    # At -O1 with the instrumentation clang cannot honour the vectorisation hints of the state
+    # vector loops (core/fast_nvector.cpp) and says so; the optimised build honours them.
+    target_compile_options(icesim_options INTERFACE -Wno-pass-failed)
+  endif()
   target_link_options(icesim_options INTERFACE -fsanitize=address,undefined)
 endif()
 

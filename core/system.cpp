@@ -60,9 +60,14 @@ void System::finalize() {
     if (dst < 0) throw InputError(c.where + ": no block named '" + tb + "'");
     const auto& outs = blocks_[src]->output_ports();
     const auto& ins = blocks_[dst]->input_ports();
-    auto out_it =
-        std::find_if(outs.begin(), outs.end(), [&](const auto& p) { return p.name == fp; });
-    auto in_it = std::find_if(ins.begin(), ins.end(), [&](const auto& p) { return p.name == tp; });
+    // Named references for the lambdas: capturing a structured binding is C++20, which clang
+    // implements from version 16 only (Debian 12 has 14).
+    const std::string& from_port = fp;
+    const std::string& to_port = tp;
+    auto out_it = std::find_if(outs.begin(), outs.end(),
+                               [&](const auto& p) { return p.name == from_port; });
+    auto in_it =
+        std::find_if(ins.begin(), ins.end(), [&](const auto& p) { return p.name == to_port; });
     auto names = [](const std::vector<PortInfo>& ports) {
       std::string s;
       for (const auto& p : ports) s += (s.empty() ? "" : ", ") + p.name;

@@ -450,8 +450,10 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
         len2[j] = cx[j] * cx[j] + cy[j] * cy[j] + cz[j] * cz[j];
         along[j] = cx[j] * n0.x() + cy[j] * n0.y() + cz[j] * n0.z();
         // Parallel edges (covered by the face normals) and normals outside the cone drop out.
-        keep[j] = static_cast<std::uint8_t>(!(len2[j] < 1e-12) &
-                                            !(along[j] * along[j] < cone2 * len2[j]));
+        // A bitwise and of the two tests as integers: no branch.
+        const int not_parallel = !(len2[j] < 1e-12);
+        const int in_cone = !(along[j] * along[j] < cone2 * len2[j]);
+        keep[j] = static_cast<std::uint8_t>(not_parallel & in_cone);
       }
       for (int j = 0; j < nb; ++j) {
         if (keep[j] == 0) continue;

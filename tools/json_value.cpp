@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
+#include <utility>
 
 namespace icesim::tools {
 
@@ -37,8 +38,8 @@ JsonValue& JsonValue::set(const std::string& key, JsonValue value) {
       v = std::move(value);
       return v;
     }
-  members.emplace_back(key, std::move(value));
-  return members.back().second;
+  members.push_back(JsonMember{key, std::move(value)});
+  return members.back().value;
 }
 
 const JsonValue* JsonValue::find(const std::string& key) const {
