@@ -30,7 +30,7 @@ constexpr double kRhoIce = 900.0;
 
 }  // namespace
 
-bool ContactBenchmarkResult::pack_still_closing() const {
+bool ContactBenchmarkResult::pack_still_settling() const {
   const double a = contacts_per_floe_first_tenth, b = contacts_per_floe_last_tenth;
   return std::abs(b - a) > 0.05 * std::max(a, b);
 }
@@ -52,7 +52,7 @@ std::string ContactBenchmarkResult::report() const {
       << 1e9 * cpu_s / (mean_contacts * static_cast<double>(steps)) << "\n";
   o << "contacts per floe-step in the first and last tenth of the timed steps: "
     << contacts_per_floe_first_tenth << ", " << contacts_per_floe_last_tenth << "\n";
-  if (pack_still_closing()) {
+  if (pack_still_settling()) {
     o << "note: the pack was still settling while timed (its contacts per floe-step changed by "
          "more than 5 %), so this is not the settled pack's figure; more --settle steps give "
          "that\n";
@@ -235,8 +235,9 @@ ContactBenchmarkResult run_contact_benchmark(std::size_t n_floes, double concent
       integration_s += std::chrono::duration<double>(Clock::now() - t1).count();
     }
   };
-  // Settling (untimed): the pack closes its millimetre gaps under the confinement, and the
-  // buffers and the history table reach their size.
+  // Settling (untimed): the pack pushes its millimetre overlaps apart and the confinement closes
+  // it again (thousands of steps: report() says when the timed steps still saw it settle), and
+  // the buffers and the history table reach their size.
   for (std::size_t k = 0; k < settle_steps; ++k) step(false);
   pipe.reset_timers();
   contacts = 0;

@@ -34,7 +34,7 @@ struct ContactBenchmarkResult {
   // still settles is not that of the settled pack.
   double contacts_per_floe_first_tenth = 0.0, contacts_per_floe_last_tenth = 0.0;
   // True when those differ by more than 5 % of the larger: the report then says so.
-  bool pack_still_closing() const;
+  bool pack_still_settling() const;
 
   // Human-readable report; its first line is "floe-steps/s: X per core (threads: T)".
   std::string report() const;
