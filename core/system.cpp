@@ -64,8 +64,8 @@ void System::finalize() {
     // implements from version 16 only (Debian 12 has 14).
     const std::string& from_port = fp;
     const std::string& to_port = tp;
-    auto out_it = std::find_if(outs.begin(), outs.end(),
-                               [&](const auto& p) { return p.name == from_port; });
+    auto out_it =
+        std::find_if(outs.begin(), outs.end(), [&](const auto& p) { return p.name == from_port; });
     auto in_it =
         std::find_if(ins.begin(), ins.end(), [&](const auto& p) { return p.name == to_port; });
     auto names = [](const std::vector<PortInfo>& ports) {

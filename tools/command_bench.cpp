@@ -78,8 +78,7 @@ int bench_contact(const std::vector<std::string>& args) {
   const long floes = opt.integer("--floes", 1000);
   const double c = opt.number("--concentration", 0.7);
   const long steps = opt.integer("--steps", 200);
-  const long settle =
-      opt.integer("--settle", static_cast<long>(ice::kDefaultContactSettleSteps));
+  const long settle = opt.integer("--settle", static_cast<long>(ice::kDefaultContactSettleSteps));
   const long threads = opt.integer("--threads", 1);
   if (floes < 2 || floes > 1000000) throw UsageError{"--floes: expected 2 to 1000000"};
   if (!(c >= 0.1 && c <= 0.9)) throw UsageError{"--concentration: expected 0.1 to 0.9"};
@@ -87,10 +86,9 @@ int bench_contact(const std::vector<std::string>& args) {
   if (settle < 0 || settle > 10000000)
     throw UsageError{"--settle: expected a whole number of untimed steps, 0 to 10000000"};
   if (threads < 1 || threads > 256) throw UsageError{"--threads: expected 1 to 256"};
-  const ice::ContactBenchmarkResult r =
-      ice::run_contact_benchmark(static_cast<std::size_t>(floes), c,
-                                 static_cast<std::size_t>(steps), static_cast<int>(threads),
-                                 static_cast<std::size_t>(settle));
+  const ice::ContactBenchmarkResult r = ice::run_contact_benchmark(
+      static_cast<std::size_t>(floes), c, static_cast<std::size_t>(steps),
+      static_cast<int>(threads), static_cast<std::size_t>(settle));
   std::cout << r.report();
   return 0;
 }

@@ -9,10 +9,6 @@
 namespace icesim {
 namespace {
 
-double figure(const std::string& out, const std::string& key) {
-  return testing::number_after(out, key);
-}
-
 TEST(CliBenchCable, DeducedStageDerivativesSaveThreeEvaluationsPerStep) {
   const auto dir = testing::scratch_dir("bench-cable");
   const std::string base = "bench cable --nodes 10 --seconds 2 --no-reference";
@@ -22,12 +18,13 @@ TEST(CliBenchCable, DeducedStageDerivativesSaveThreeEvaluationsPerStep) {
   const testing::CliResult deduced = testing::run_icesim(base + " --jacobian-refresh 0", dir);
   ASSERT_EQ(deduced.status, 0) << deduced.err;
   for (const auto* r : {&evaluated, &deduced}) {
-    EXPECT_GT(figure(r->out, "node-steps/s: "), 0.0) << r->out;
-    EXPECT_GT(figure(r->out, "real-time factor: "), 0.0) << r->out;
-    EXPECT_GT(figure(r->out, "newton iterations per step: "), 0.0) << r->out;
+    EXPECT_GT(testing::number_after(r->out, "node-steps/s: "), 0.0) << r->out;
+    EXPECT_GT(testing::number_after(r->out, "real-time factor: "), 0.0) << r->out;
+    EXPECT_GT(testing::number_after(r->out, "newton iterations per step: "), 0.0) << r->out;
   }
   const std::string key = "right-hand-side evaluations per step (explicit + implicit): ";
-  const double e = figure(evaluated.out, key), d = figure(deduced.out, key);
+  const double e = testing::number_after(evaluated.out, key),
+               d = testing::number_after(deduced.out, key);
   // imex_ark324 has 3 implicit stages: one evaluation fewer each (measured 14.125 and 11.125
   // after the default 10 s of settling, 15.596 and 12.596 from the release:
   // the Newton counts agree here; bound 0.1 should a halving move between the runs).
@@ -35,7 +32,7 @@ TEST(CliBenchCable, DeducedStageDerivativesSaveThreeEvaluationsPerStep) {
   // The refresh (default: before a stage's 5th solve) adds Jacobian setups, never evaluations.
   const testing::CliResult refreshed = testing::run_icesim(base, dir);
   ASSERT_EQ(refreshed.status, 0) << refreshed.err;
-  EXPECT_GT(figure(refreshed.out, key), 0.0) << refreshed.out;
+  EXPECT_GT(testing::number_after(refreshed.out, key), 0.0) << refreshed.out;
 }
 
 TEST(CliBenchCable, DefaultIsAdaptiveBdfAndStepSelectsTheFixedImexMethod) {
@@ -43,15 +40,15 @@ TEST(CliBenchCable, DefaultIsAdaptiveBdfAndStepSelectsTheFixedImexMethod) {
   const testing::CliResult bdf = testing::run_icesim("bench cable --nodes 10 --seconds 2", dir);
   ASSERT_EQ(bdf.status, 0) << bdf.err;
   EXPECT_NE(bdf.out.find("cvode_bdf (max order 2)"), std::string::npos) << bdf.out;
-  EXPECT_GT(figure(bdf.out, "error test failures: "), -1.0) << bdf.out;
+  EXPECT_GT(testing::number_after(bdf.out, "error test failures: "), -1.0) << bdf.out;
   // CVODE: about one Newton iteration (one full evaluation) per step (measured 1.31 here, 1.4
   // at N = 100), against ~6-7 for the fixed-step IMEX method.
-  EXPECT_LT(figure(bdf.out, "newton iterations per step: "), 3.0) << bdf.out;
+  EXPECT_LT(testing::number_after(bdf.out, "newton iterations per step: "), 3.0) << bdf.out;
   // Against the fixed-step reference (N = 10, 2 s after the default 10 s of settling: measured
   // RMS error 4.4e-4, largest deviation 0.74 % of the RMS; from the release, --settle 0: 4.6e-3,
   // 2.6 %); a broken dense output or misplaced samples give tens of percent.
-  EXPECT_LT(figure(bdf.out, "rms error "), 2e-2) << bdf.out;
-  EXPECT_LT(figure(bdf.out, "max error "), 0.1) << bdf.out;
+  EXPECT_LT(testing::number_after(bdf.out, "rms error "), 2e-2) << bdf.out;
+  EXPECT_LT(testing::number_after(bdf.out, "max error "), 0.1) << bdf.out;
   const testing::CliResult fixed =
       testing::run_icesim("bench cable --nodes 10 --seconds 2 --step 0.05 --no-reference", dir);
   ASSERT_EQ(fixed.status, 0) << fixed.err;
@@ -60,7 +57,7 @@ TEST(CliBenchCable, DefaultIsAdaptiveBdfAndStepSelectsTheFixedImexMethod) {
       "bench cable --nodes 10 --seconds 2 --method imex_ark324_adaptive --no-reference", dir);
   ASSERT_EQ(ark.status, 0) << ark.err;
   EXPECT_NE(ark.out.find("imex_ark324_adaptive rtol"), std::string::npos) << ark.out;
-  EXPECT_GT(figure(ark.out, "real-time factor: "), 0.0) << ark.out;
+  EXPECT_GT(testing::number_after(ark.out, "real-time factor: "), 0.0) << ark.out;
 }
 
 TEST(CliBenchCable, SettlesUntimedThenTimesAndComparesFromTheSettledState) {
@@ -74,10 +71,10 @@ TEST(CliBenchCable, SettlesUntimedThenTimesAndComparesFromTheSettledState) {
   // The timed method against the reference over (0.5, 1] s (measured: RMS error 3.2e-3, largest
   // deviation 0.56 % of the RMS). The exact handover of the settled state and time is tested in
   // tests/gear/test_cable_benchmark_settle.cpp.
-  EXPECT_LT(figure(r.out, "rms error "), 2e-2) << r.out;
-  EXPECT_LT(figure(r.out, "max error "), 0.05) << r.out;
+  EXPECT_LT(testing::number_after(r.out, "rms error "), 2e-2) << r.out;
+  EXPECT_LT(testing::number_after(r.out, "max error "), 0.05) << r.out;
   // Sample times run from the settled start: the largest deviation lies in (0.5, 1] s.
-  const double t = figure(r.out, "of the rms (at t = ");
+  const double t = testing::number_after(r.out, "of the rms (at t = ");
   EXPECT_GT(t, 0.55) << r.out;
   EXPECT_LE(t, 1.0 + 1e-9) << r.out;
   const testing::CliResult none =

@@ -12,11 +12,8 @@
 namespace icesim {
 namespace {
 
-double figure(const std::string& out, const std::string& key) {
-  return testing::number_after(out, key);
-}
-
-const std::string kTenths = "contacts per floe-step in the first and last tenth of the timed steps: ";
+const std::string kTenths =
+    "contacts per floe-step in the first and last tenth of the timed steps: ";
 
 // The contacts per floe-step over the first and last tenth of the timed steps.
 std::pair<double, double> tenths(const std::string& out) {
@@ -36,7 +33,7 @@ TEST(CliBenchContact, ReportsTheSettlingAndAPackStillSettling) {
   const std::string base = "bench contact --floes 60 --concentration 0.7";
   const testing::CliResult young = testing::run_icesim(base + " --steps 100 --settle 0", dir);
   ASSERT_EQ(young.status, 0) << young.err;
-  EXPECT_GT(figure(young.out, "floe-steps/s: "), 0.0) << young.out;
+  EXPECT_GT(testing::number_after(young.out, "floe-steps/s: "), 0.0) << young.out;
   EXPECT_NE(young.out.find("(after 0 untimed)"), std::string::npos) << young.out;
   const auto [first, last] = tenths(young.out);
   EXPECT_GT(std::abs(last - first), 0.05 * std::max(first, last)) << young.out;
