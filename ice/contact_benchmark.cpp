@@ -184,15 +184,13 @@ ContactBenchmarkResult run_contact_benchmark(std::size_t n_floes, double concent
   ContactOutput out;
   const FloeSoA soa{x, y, z, qw, qx, qy, qz, vx, vy, vz, wx, wy, wz};
   double integration_s = 0.0, commit_total_s = 0.0;
-  std::size_t contacts = 0;
-  std::vector<std::size_t> contacts_per_step;  // of the timed steps
+  std::vector<std::size_t> contacts_per_step;  // floe-floe contacts of each timed step
   contacts_per_step.reserve(steps);
   auto step = [&](bool timed) {
     const auto t0 = Clock::now();
     // One pass per step: forces at the current state, committed with this step's length.
     pipe.commit(soa, {}, {}, dt, &out);
     const auto t1 = Clock::now();
-    contacts += out.floe_floe_contacts;
     if (timed) contacts_per_step.push_back(out.floe_floe_contacts);
     // Semi-implicit (symplectic) Euler: velocities first, then positions with the new velocities.
     for (std::size_t i = 0; i < n; ++i) {
@@ -240,7 +238,6 @@ ContactBenchmarkResult run_contact_benchmark(std::size_t n_floes, double concent
   // the buffers and the history table reach their size.
   for (std::size_t k = 0; k < settle_steps; ++k) step(false);
   pipe.reset_timers();
-  contacts = 0;
   // Core-seconds are the process CPU time (all threads): on a shared machine wall time also
   // counts other people's work.
   auto cpu_now = [] {
@@ -276,6 +273,8 @@ ContactBenchmarkResult run_contact_benchmark(std::size_t n_floes, double concent
                                                tm.hull_s + tm.reduce_s));
   r.integration_s = integration_s;
   r.mean_candidate_pairs = static_cast<double>(tm.candidate_pairs) / static_cast<double>(steps);
+  std::size_t contacts = 0;
+  for (const std::size_t c : contacts_per_step) contacts += c;
   r.mean_contacts = static_cast<double>(contacts) / static_cast<double>(steps);
   for (std::size_t i = 0; i < n; ++i)
     r.max_heave_m = std::max(r.max_heave_m, std::abs(z[i] - z_eq[i]));

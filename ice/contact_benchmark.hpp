@@ -43,8 +43,8 @@ struct ContactBenchmarkResult {
 inline constexpr std::size_t kDefaultContactSettleSteps = 100;
 
 // Throws core::InputError for floes < 2, steps < 1, threads < 1 or a concentration outside the
-// generator's range (0.01 .. 0.90). settle_steps untimed steps come first (the pack closes its
-// gaps, the buffers reach their size).
+// generator's range (0.01 .. 0.90). settle_steps untimed steps come first (the pack settles, the
+// buffers reach their size).
 ContactBenchmarkResult run_contact_benchmark(std::size_t floes, double concentration,
                                              std::size_t steps, int threads,
                                              std::size_t settle_steps = kDefaultContactSettleSteps);
