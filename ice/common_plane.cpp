@@ -51,6 +51,32 @@ int convex_hull_2d(P2* pts, int n, P2* out) {
   return k - 1;
 }
 
+// Four points in cyclic order (either orientation) written to hull as convex_hull_2d would write
+// them: counter-clockwise from the least (u, w). Only if every turn is strictly convex by a margin
+// far above the rounding of cross2 (about 8 eps S^2 for coordinates up to S), so that the hull's
+// own orientation tests, which take the same four triangles in another order, cannot decide
+// otherwise; else false and the caller takes the general hull.
+bool convex_quad_in_hull_order(const P2& p0, const P2& p1, const P2& p2, const P2& p3, P2* hull) {
+  const double s = std::max({std::abs(p0.u), std::abs(p0.w), std::abs(p1.u), std::abs(p1.w),
+                             std::abs(p2.u), std::abs(p2.w), std::abs(p3.u), std::abs(p3.w)});
+  const double margin = 1e-12 * s * s;
+  const double c0 = cross2(p0, p1, p2), c1 = cross2(p1, p2, p3), c2 = cross2(p2, p3, p0),
+               c3 = cross2(p3, p0, p1);
+  std::array<P2, 4> q;
+  if (c0 > margin && c1 > margin && c2 > margin && c3 > margin) {
+    q = {p0, p1, p2, p3};
+  } else if (c0 < -margin && c1 < -margin && c2 < -margin && c3 < -margin) {
+    q = {p3, p2, p1, p0};
+  } else {
+    return false;
+  }
+  const auto less = [](const P2& a, const P2& b) { return a.u < b.u || (a.u == b.u && a.w < b.w); };
+  int first = 0;
+  for (int i = 1; i < 4; ++i) first = less(q[i], q[first]) ? i : first;
+  for (int i = 0; i < 4; ++i) hull[i] = q[(first + i) & 3];
+  return true;
+}
+
 // Support values s[i] = n . v_i of every vertex of p (one pass, reused by the section).
 void support_values(const PosedPolyhedron& p, const Vec3& n, double* s) {
   for (int i = 0; i < p.num_vertices; ++i) s[i] = n.x() * p.x[i] + n.y() * p.y[i] + n.z() * p.z[i];
@@ -104,6 +130,12 @@ int plane_section(const PosedPolyhedron& p, const double* sv, double h, const Ve
       const int k = std::countr_zero(c);
       emit(k, n + k);
     }
+    // The usual cut of a level floe by a steep plane: two bottom and the same two top ring
+    // edges, no side edge. The bottom face joins its two crossings, the top face its two, and
+    // each side face one bottom crossing to the top one above it, so the cycle is b1 b2 t2 t1
+    // (pts 0 1 3 2): no sorting needed.
+    if (m == 4 && bottom == top && convex_quad_in_hull_order(pts[0], pts[1], pts[3], pts[2], hull))
+      return 4;
   } else {
     for (const auto& e : p.shape->edges()) {
       if ((sv[e[0]] - h > 0.0) != (sv[e[1]] - h > 0.0)) emit(e[0], e[1]);
@@ -298,10 +330,10 @@ CommonPlaneResult& separated(const Search& s, CommonPlaneResult& r) {
 }
 
 // The warm search's candidates, gathered first and evaluated together: the support values of a
-// batch are computed vertex by vertex over all its candidates (an inner loop over candidates that
-// the compiler turns into vector instructions, instead of one latency-bound loop per candidate),
-// then taken in the order the sequential search takes them, with the same arithmetic per value,
-// so the result is bit for bit that of evaluating them one at a time.
+// batch are computed four candidates at a time over each body's vertices (two-lane vector
+// registers, instead of one latency-bound loop per candidate), then taken in the order the
+// sequential search takes them, with the same arithmetic per value, so the result is bit for bit
+// that of evaluating them one at a time.
 struct CandidateBatch {
   static constexpr int kCapacity = 32;
   enum Kind : std::uint8_t { kGeneral, kFaceA, kFaceB };
@@ -318,26 +350,42 @@ struct CandidateBatch {
     ++count;
   }
   // max over A's (ring) vertices of n . a, min over B's, each plus the extrusion's share: the
-  // arithmetic of PosedPolyhedron::max_dot / min_dot, per candidate.
+  // arithmetic of PosedPolyhedron::max_dot / min_dot, per candidate. A chunk of four candidates
+  // keeps its running max and min in registers over all the vertices; an inner loop over the
+  // whole batch instead stored and reloaded every accumulator at every vertex (5 % of the bench's
+  // step). The lanes past the count hold a zero normal; their results are never read.
+  using V2 = double __attribute__((vector_size(16)));  // GCC's and clang's vector extension
+  static constexpr int kChunk = 4;                     // candidates per chunk: two V2
+  static_assert(kCapacity % kChunk == 0);
   void support(const PosedPolyhedron& a, const PosedPolyhedron& b) {
     const int k = count;
-    for (int c = 0; c < k; ++c) {
-      max_a[c] = -1e300;
-      min_b[c] = 1e300;
-    }
-    for (int i = 0; i < a.ring_vertices; ++i) {
-      const double x = a.x[i], y = a.y[i], z = a.z[i];
-      for (int c = 0; c < k; ++c) {
-        const double s = nx[c] * x + ny[c] * y + nz[c] * z;
-        max_a[c] = s > max_a[c] ? s : max_a[c];
+    const int padded = (k + kChunk - 1) / kChunk * kChunk;
+    for (int c = k; c < padded; ++c) nx[c] = ny[c] = nz[c] = 0.0;
+    for (int c0 = 0; c0 < padded; c0 += kChunk) {
+      const V2 x0{nx[c0], nx[c0 + 1]}, x1{nx[c0 + 2], nx[c0 + 3]};
+      const V2 y0{ny[c0], ny[c0 + 1]}, y1{ny[c0 + 2], ny[c0 + 3]};
+      const V2 z0{nz[c0], nz[c0 + 1]}, z1{nz[c0 + 2], nz[c0 + 3]};
+      V2 hi0{-1e300, -1e300}, hi1 = hi0, lo0{1e300, 1e300}, lo1 = lo0;
+      for (int i = 0; i < a.ring_vertices; ++i) {
+        const double x = a.x[i], y = a.y[i], z = a.z[i];
+        const V2 v0 = x0 * x + y0 * y + z0 * z, v1 = x1 * x + y1 * y + z1 * z;
+        hi0 = v0 > hi0 ? v0 : hi0;
+        hi1 = v1 > hi1 ? v1 : hi1;
       }
-    }
-    for (int i = 0; i < b.ring_vertices; ++i) {
-      const double x = b.x[i], y = b.y[i], z = b.z[i];
-      for (int c = 0; c < k; ++c) {
-        const double s = nx[c] * x + ny[c] * y + nz[c] * z;
-        min_b[c] = s < min_b[c] ? s : min_b[c];
+      for (int i = 0; i < b.ring_vertices; ++i) {
+        const double x = b.x[i], y = b.y[i], z = b.z[i];
+        const V2 v0 = x0 * x + y0 * y + z0 * z, v1 = x1 * x + y1 * y + z1 * z;
+        lo0 = v0 < lo0 ? v0 : lo0;
+        lo1 = v1 < lo1 ? v1 : lo1;
       }
+      max_a[c0] = hi0[0];
+      max_a[c0 + 1] = hi0[1];
+      max_a[c0 + 2] = hi1[0];
+      max_a[c0 + 3] = hi1[1];
+      min_b[c0] = lo0[0];
+      min_b[c0 + 1] = lo0[1];
+      min_b[c0 + 2] = lo1[0];
+      min_b[c0 + 3] = lo1[1];
     }
     const Vec3 ea = a.extrude, eb = b.extrude;
     for (int c = 0; c < k; ++c) {
