@@ -421,13 +421,18 @@ void ContactPipeline::run(const FloeSoA& floes, std::span<const core::Pose> hull
            [&](std::size_t b, std::size_t e, Worker& w) { narrow_range(dt_s, b, e, w); });
   axes_prev_.swap(axes_next_);
   // Only contacts are kept; workers hold contiguous pair ranges, so concatenating their lists in
-  // worker order keeps the (i, j) order.
-  results_.clear();
+  // worker order keeps the (i, j) order. One worker's list is taken whole (a swap, not a copy of
+  // some hundred kilobytes per run); the worker clears what it gets back at its next range.
   const std::size_t pair_workers =
       threads_ == 1 || pairs_.size() < kMinParallelItems ? 1 : static_cast<std::size_t>(threads_);
-  for (std::size_t wi = 0; wi < pair_workers; ++wi)
-    results_.insert(results_.end(), workers_[wi].pair_results.begin(),
-                    workers_[wi].pair_results.end());
+  if (pair_workers == 1) {
+    results_.swap(workers_[0].pair_results);
+  } else {
+    results_.clear();
+    for (std::size_t wi = 0; wi < pair_workers; ++wi)
+      results_.insert(results_.end(), workers_[wi].pair_results.begin(),
+                      workers_[wi].pair_results.end());
+  }
   timers_.narrowphase_s += seconds_since(t0);
 
   t0 = Clock::now();
