@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace icesim::ice {
 
@@ -82,6 +83,33 @@ void support_values(const PosedPolyhedron& p, const Vec3& n, double* s) {
   for (int i = 0; i < p.num_vertices; ++i) s[i] = n.x() * p.x[i] + n.y() * p.y[i] + n.z() * p.z[i];
 }
 
+// The same values and their extreme, max over the vertices (sign +1) or min (sign -1): two
+// vertices per vector register, the running extreme in registers (a scalar max after the values
+// was a chain of dependent compares). The extreme is one of the values whatever the order.
+using V2 = double __attribute__((vector_size(16)));  // GCC's and clang's vector extension
+template <int Sign>
+double support_values_extreme(const PosedPolyhedron& p, const Vec3& n, double* s) {
+  const V2 nx{n.x(), n.x()}, ny{n.y(), n.y()}, nz{n.z(), n.z()};
+  V2 e{-Sign * 1e300, -Sign * 1e300};
+  const int num = p.num_vertices;
+  int i = 0;
+  for (; i + 1 < num; i += 2) {
+    V2 x, y, z;
+    std::memcpy(&x, &p.x[i], sizeof x);
+    std::memcpy(&y, &p.y[i], sizeof y);
+    std::memcpy(&z, &p.z[i], sizeof z);
+    const V2 v = nx * x + ny * y + nz * z;
+    std::memcpy(&s[i], &v, sizeof v);
+    e = Sign > 0 ? (v > e ? v : e) : (v < e ? v : e);
+  }
+  double best = Sign > 0 ? (e[1] > e[0] ? e[1] : e[0]) : (e[1] < e[0] ? e[1] : e[0]);
+  if (i < num) {
+    s[i] = n.x() * p.x[i] + n.y() * p.y[i] + n.z() * p.z[i];
+    best = Sign > 0 ? (s[i] > best ? s[i] : best) : (s[i] < best ? s[i] : best);
+  }
+  return best;
+}
+
 // Cross-section of body p by the plane n.x = h, projected on (u, w): the crossings of its edges
 // with the plane (Hopkins: clip the bodies' edges against the common plane). sv holds n . v_i.
 int plane_section(const PosedPolyhedron& p, const double* sv, double h, const Vec3& u,
@@ -144,16 +172,17 @@ int plane_section(const PosedPolyhedron& p, const double* sv, double h, const Ve
   return convex_hull_2d(pts.data(), m, hull);
 }
 
-// Sutherland-Hodgman clip of convex polygon a (CCW) by convex polygon b (CCW); returns size.
+// Sutherland-Hodgman clip of convex polygon a (CCW) by convex polygon b (CCW); returns size. out
+// needs room for 2 kMaxSectionPoints points: the passes alternate between it and a scratch
+// buffer, chosen so that the last one writes into out, and the first reads a itself (no copies).
 int clip_convex(const P2* a, int na, const P2* b, int nb, P2* out) {
-  std::array<P2, 2 * kMaxSectionPoints> buf1, buf2;
-  P2* cur = buf1.data();
-  P2* nxt = buf2.data();
+  std::array<P2, 2 * kMaxSectionPoints> scratch;
+  const P2* cur = a;
   int nc = na;
-  for (int i = 0; i < na; ++i) cur[i] = a[i];
   // Wrap-around indices by comparison, not %: the integer division was a visible share of the
   // narrowphase. Each vertex's side value is computed once and carried to the next edge.
   for (int e = 0; e < nb && nc > 0; ++e) {
+    P2* nxt = (nb - 1 - e) % 2 == 0 ? out : scratch.data();
     const P2& p0 = b[e];
     const P2& p1 = b[e + 1 < nb ? e + 1 : 0];
     int nn = 0;
@@ -169,10 +198,11 @@ int clip_convex(const P2* a, int na, const P2* b, int nb, P2* out) {
       }
       sc = sd;
     }
-    std::swap(cur, nxt);
+    cur = nxt;
     nc = nn;
   }
-  for (int i = 0; i < nc; ++i) out[i] = cur[i];
+  if (nb == 0)
+    for (int i = 0; i < nc; ++i) out[i] = a[i];
   return nc;
 }
 
@@ -338,7 +368,9 @@ struct CandidateBatch {
   static constexpr int kCapacity = 32;
   enum Kind : std::uint8_t { kGeneral, kFaceA, kFaceB };
   int count = 0;
-  alignas(16) std::array<double, kCapacity> nx, ny, nz, offset, max_a, min_b;
+  // Room for a last chunk's padding lanes past the capacity.
+  alignas(16) std::array<double, kCapacity + 3> nx, ny, nz, max_a, min_b;
+  std::array<double, kCapacity> offset;
   std::array<Kind, kCapacity> kind;
   bool full() const { return count == kCapacity; }
   void add(const Vec3& n, Kind k, double face_offset) {
@@ -354,13 +386,12 @@ struct CandidateBatch {
   // keeps its running max and min in registers over all the vertices; an inner loop over the
   // whole batch instead stored and reloaded every accumulator at every vertex (5 % of the bench's
   // step). The lanes past the count hold a zero normal; their results are never read.
-  using V2 = double __attribute__((vector_size(16)));  // GCC's and clang's vector extension
-  static constexpr int kChunk = 4;                     // candidates per chunk: two V2
-  static_assert(kCapacity % kChunk == 0);
+  static constexpr int kChunk = 4;  // candidates per chunk: two V2
+  static_assert(kChunk == 4);       // the padding lanes above and the two V2 below
   void support(const PosedPolyhedron& a, const PosedPolyhedron& b) {
     const int k = count;
     const int padded = (k + kChunk - 1) / kChunk * kChunk;
-    for (int c = k; c < padded; ++c) nx[c] = ny[c] = nz[c] = 0.0;
+    for (int c = k; c < k + kChunk - 1; ++c) nx[c] = ny[c] = nz[c] = 0.0;  // fixed count: no memset
     for (int c0 = 0; c0 < padded; c0 += kChunk) {
       const V2 x0{nx[c0], nx[c0 + 1]}, x1{nx[c0 + 2], nx[c0 + 3]};
       const V2 y0{ny[c0], ny[c0 + 1]}, y1{ny[c0 + 2], ny[c0 + 3]};
@@ -540,11 +571,8 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
   }
   const Vec3 n = s.best_n;
   std::array<double, core::kMaxPolyVertices> sa, sb;
-  support_values(a, n, sa.data());
-  support_values(b, n, sb.data());
-  double ha = -1e300, hb = 1e300;
-  for (int i = 0; i < a.num_vertices; ++i) ha = sa[i] > ha ? sa[i] : ha;
-  for (int i = 0; i < b.num_vertices; ++i) hb = sb[i] < hb ? sb[i] : hb;
+  const double ha = support_values_extreme<1>(a, n, sa.data());
+  const double hb = support_values_extreme<-1>(b, n, sb.data());
   r.normal = n;
   r.depth_m = ha - hb;
   r.plane_offset_m = 0.5 * (ha + hb);  // the plane bisects the overlap (Hopkins' common plane)
