@@ -6,620 +6,110 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <string>
+
+#include "core/errors.hpp"
+
+// The AVX copy of the kernels: x86-64 with GCC or clang (their target pragmas and runtime CPU
+// check); elsewhere the baseline copy alone.
+#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
+#define ICESIM_NARROWPHASE_AVX 1
+#else
+#define ICESIM_NARROWPHASE_AVX 0
+#endif
 
 namespace icesim::ice {
 
 using core::PosedPolyhedron;
 using core::Vec3;
 
-namespace {
+namespace isa_baseline {
+#include "ice/common_plane_kernels.inc"
+}  // namespace isa_baseline
 
-constexpr int kMaxSectionPoints = core::kMaxPolyVertices + core::kMaxPolyEdges;
+#if ICESIM_NARROWPHASE_AVX
+// The same kernels with VEX-encoded (AVX) instructions: three-operand forms and fewer register
+// copies, about 4 % off the contact bench's step. No fused multiply-add (AVX does not have it, and
+// FMA is not enabled), the same operations in the same order: the results are bit for bit those
+// of the baseline copy (CommonPlane.AvxKernelsEqualTheBaselineBitForBit).
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx"))), apply_to = function)
+#else
+#pragma GCC push_options
+#pragma GCC target("avx")
+#endif
+namespace isa_avx {
+#include "ice/common_plane_kernels.inc"
+}  // namespace isa_avx
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
+#pragma GCC pop_options
+#endif
+#endif
 
-struct P2 {
-  double u, w;
-};
-
-double cross2(const P2& o, const P2& a, const P2& b) {
-  return (a.u - o.u) * (b.w - o.w) - (a.w - o.w) * (b.u - o.u);
+bool narrowphase_isa_available(NarrowphaseIsa isa) {
+  switch (isa) {
+    case NarrowphaseIsa::kBaseline:
+      return true;
+    case NarrowphaseIsa::kAvx:
+#if ICESIM_NARROWPHASE_AVX
+      // The CPU's AVX bit and the operating system's saving of the YMM state (GCC's and clang's
+      // runtime checks both test both).
+      return __builtin_cpu_supports("avx");
+#else
+      return false;
+#endif
+  }
+  return false;
 }
 
-// Convex hull (Andrew's monotone chain) of pts[0..n) in place; returns the hull size, CCW.
-int convex_hull_2d(P2* pts, int n, P2* out) {
-  // Insertion sort: the point counts are small (a few to a few tens).
-  for (int i = 1; i < n; ++i) {
-    const P2 p = pts[i];
-    int j = i - 1;
-    while (j >= 0 && (pts[j].u > p.u || (pts[j].u == p.u && pts[j].w > p.w))) {
-      pts[j + 1] = pts[j];
-      --j;
-    }
-    pts[j + 1] = p;
-  }
-  if (n < 3) {
-    for (int i = 0; i < n; ++i) out[i] = pts[i];
-    return n;
-  }
-  int k = 0;
-  for (int i = 0; i < n; ++i) {
-    while (k >= 2 && cross2(out[k - 2], out[k - 1], pts[i]) <= 0.0) --k;
-    out[k++] = pts[i];
-  }
-  for (int i = n - 2, t = k + 1; i >= 0; --i) {
-    while (k >= t && cross2(out[k - 2], out[k - 1], pts[i]) <= 0.0) --k;
-    out[k++] = pts[i];
-  }
-  return k - 1;
-}
-
-// Four points in cyclic order (either orientation) written to hull as convex_hull_2d would write
-// them: counter-clockwise from the least (u, w). Only if every turn is strictly convex by a margin
-// far above the rounding of cross2 (about 8 eps S^2 for coordinates up to S), so that the hull's
-// own orientation tests, which take the same four triangles in another order, cannot decide
-// otherwise; else false and the caller takes the general hull.
-bool convex_quad_in_hull_order(const P2& p0, const P2& p1, const P2& p2, const P2& p3, P2* hull) {
-  const double s = std::max({std::abs(p0.u), std::abs(p0.w), std::abs(p1.u), std::abs(p1.w),
-                             std::abs(p2.u), std::abs(p2.w), std::abs(p3.u), std::abs(p3.w)});
-  const double margin = 1e-12 * s * s;
-  const double c0 = cross2(p0, p1, p2), c1 = cross2(p1, p2, p3), c2 = cross2(p2, p3, p0),
-               c3 = cross2(p3, p0, p1);
-  std::array<P2, 4> q;
-  if (c0 > margin && c1 > margin && c2 > margin && c3 > margin) {
-    q = {p0, p1, p2, p3};
-  } else if (c0 < -margin && c1 < -margin && c2 < -margin && c3 < -margin) {
-    q = {p3, p2, p1, p0};
-  } else {
-    return false;
-  }
-  const auto less = [](const P2& a, const P2& b) { return a.u < b.u || (a.u == b.u && a.w < b.w); };
-  int first = 0;
-  for (int i = 1; i < 4; ++i) first = less(q[i], q[first]) ? i : first;
-  for (int i = 0; i < 4; ++i) hull[i] = q[(first + i) & 3];
-  return true;
-}
-
-// Support values s[i] = n . v_i of every vertex of p (one pass, reused by the section).
-void support_values(const PosedPolyhedron& p, const Vec3& n, double* s) {
-  for (int i = 0; i < p.num_vertices; ++i) s[i] = n.x() * p.x[i] + n.y() * p.y[i] + n.z() * p.z[i];
-}
-
-// The same values and their extreme, max over the vertices (sign +1) or min (sign -1): two
-// vertices per vector register, the running extreme in registers (a scalar max after the values
-// was a chain of dependent compares). The extreme is one of the values whatever the order.
-using V2 = double __attribute__((vector_size(16)));  // GCC's and clang's vector extension
-template <int Sign>
-double support_values_extreme(const PosedPolyhedron& p, const Vec3& n, double* s) {
-  const V2 nx{n.x(), n.x()}, ny{n.y(), n.y()}, nz{n.z(), n.z()};
-  V2 e{-Sign * 1e300, -Sign * 1e300};
-  const int num = p.num_vertices;
-  int i = 0;
-  for (; i + 1 < num; i += 2) {
-    V2 x, y, z;
-    std::memcpy(&x, &p.x[i], sizeof x);
-    std::memcpy(&y, &p.y[i], sizeof y);
-    std::memcpy(&z, &p.z[i], sizeof z);
-    const V2 v = nx * x + ny * y + nz * z;
-    std::memcpy(&s[i], &v, sizeof v);
-    e = Sign > 0 ? (v > e ? v : e) : (v < e ? v : e);
-  }
-  double best = Sign > 0 ? (e[1] > e[0] ? e[1] : e[0]) : (e[1] < e[0] ? e[1] : e[0]);
-  if (i < num) {
-    s[i] = n.x() * p.x[i] + n.y() * p.y[i] + n.z() * p.z[i];
-    best = Sign > 0 ? (s[i] > best ? s[i] : best) : (s[i] < best ? s[i] : best);
-  }
+NarrowphaseIsa narrowphase_isa() {
+  static const NarrowphaseIsa best = narrowphase_isa_available(NarrowphaseIsa::kAvx)
+                                         ? NarrowphaseIsa::kAvx
+                                         : NarrowphaseIsa::kBaseline;
   return best;
 }
 
-// Cross-section of body p by the plane n.x = h, projected on (u, w): the crossings of its edges
-// with the plane (Hopkins: clip the bodies' edges against the common plane). sv holds n . v_i.
-int plane_section(const PosedPolyhedron& p, const double* sv, double h, const Vec3& u,
-                  const Vec3& w, P2* hull) {
-  std::array<P2, core::kMaxPolyEdges> pts;
-  int m = 0;
-  // The crossing of edge (e0, e1), e0 < e1 as the shape stores it (same endpoints, same rounding).
-  const auto emit = [&](int e0, int e1) {
-    const double s0 = sv[e0] - h, s1 = sv[e1] - h;
-    const double t = s0 / (s0 - s1);
-    const double x = p.x[e0] + t * (p.x[e1] - p.x[e0]);
-    const double y = p.y[e0] + t * (p.y[e1] - p.y[e0]);
-    const double z = p.z[e0] + t * (p.z[e1] - p.z[e0]);
-    pts[m++] = P2{u.x() * x + u.y() * y + u.z() * z, w.x() * x + w.y() * y + w.z() * z};
-  };
-  if (const int n = p.shape->prism_sides(); n > 0) {
-    // A prism's edges by index (bottom ring k, top ring n + k). Which ring vertices lie above the
-    // plane, as bit masks: an edge crosses where its two ends differ, so only the few crossing
-    // edges are visited (a branch per edge mispredicted often). n <= 32 (kMaxPolyVertices / 2).
-    // The hull below does not depend on the order in which the crossings are found.
-    std::uint64_t bottom = 0, top = 0;
-    for (int k = 0; k < n; ++k) {
-      bottom |= std::uint64_t{sv[k] - h > 0.0} << k;
-      top |= std::uint64_t{sv[n + k] - h > 0.0} << k;
-    }
-    const std::uint64_t ring = (std::uint64_t{1} << n) - 1;
-    // Bit k set where vertex k and vertex k + 1 (mod n) differ: ring edge k crosses.
-    const auto ring_cuts = [&](std::uint64_t above) {
-      return (above ^ ((above >> 1) | (above << (n - 1)))) & ring;
-    };
-    for (std::uint64_t c = ring_cuts(bottom); c != 0; c &= c - 1) {
-      const int k = std::countr_zero(c);
-      if (k + 1 < n)
-        emit(k, k + 1);
-      else
-        emit(0, n - 1);
-    }
-    for (std::uint64_t c = ring_cuts(top); c != 0; c &= c - 1) {
-      const int k = std::countr_zero(c);
-      if (k + 1 < n)
-        emit(n + k, n + k + 1);
-      else
-        emit(n, 2 * n - 1);
-    }
-    for (std::uint64_t c = bottom ^ top; c != 0; c &= c - 1) {
-      const int k = std::countr_zero(c);
-      emit(k, n + k);
-    }
-    // The usual cut of a level floe by a steep plane: two bottom and the same two top ring
-    // edges, no side edge. The bottom face joins its two crossings, the top face its two, and
-    // each side face one bottom crossing to the top one above it, so the cycle is b1 b2 t2 t1
-    // (pts 0 1 3 2): no sorting needed.
-    if (m == 4 && bottom == top && convex_quad_in_hull_order(pts[0], pts[1], pts[3], pts[2], hull))
-      return 4;
-  } else {
-    for (const auto& e : p.shape->edges()) {
-      if ((sv[e[0]] - h > 0.0) != (sv[e[1]] - h > 0.0)) emit(e[0], e[1]);
-    }
-  }
-  return convex_hull_2d(pts.data(), m, hull);
+const char* narrowphase_isa_name(NarrowphaseIsa isa) {
+  return isa == NarrowphaseIsa::kAvx ? "avx" : "baseline";
 }
 
-// Sutherland-Hodgman clip of convex polygon a (CCW) by convex polygon b (CCW); returns size. out
-// needs room for 2 kMaxSectionPoints points: the passes alternate between it and a scratch
-// buffer, chosen so that the last one writes into out, and the first reads a itself (no copies).
-int clip_convex(const P2* a, int na, const P2* b, int nb, P2* out) {
-  std::array<P2, 2 * kMaxSectionPoints> scratch;
-  const P2* cur = a;
-  int nc = na;
-  // Wrap-around indices by comparison, not %: the integer division was a visible share of the
-  // narrowphase. Each vertex's side value is computed once and carried to the next edge.
-  for (int e = 0; e < nb && nc > 0; ++e) {
-    P2* nxt = (nb - 1 - e) % 2 == 0 ? out : scratch.data();
-    const P2& p0 = b[e];
-    const P2& p1 = b[e + 1 < nb ? e + 1 : 0];
-    int nn = 0;
-    double sc = cross2(p0, p1, cur[0]);
-    for (int i = 0; i < nc; ++i) {
-      const P2& c = cur[i];
-      const P2& d = cur[i + 1 < nc ? i + 1 : 0];
-      const double sd = cross2(p0, p1, d);
-      if (sc >= 0.0) nxt[nn++] = c;
-      if ((sc >= 0.0) != (sd >= 0.0)) {
-        const double t = sc / (sc - sd);
-        nxt[nn++] = P2{c.u + t * (d.u - c.u), c.w + t * (d.w - c.w)};
-      }
-      sc = sd;
-    }
-    cur = nxt;
-    nc = nn;
-  }
-  if (nb == 0)
-    for (int i = 0; i < nc; ++i) out[i] = a[i];
-  return nc;
+namespace {
+void require_available(NarrowphaseIsa isa) {
+  if (!narrowphase_isa_available(isa))
+    throw core::RunError(std::string("common_plane: this CPU cannot run the ") +
+                         narrowphase_isa_name(isa) + " kernels");
 }
-
-// Area and centroid of a polygon (shoelace formula).
-double polygon_area_centroid(const P2* p, int n, P2& centroid) {
-  double a2 = 0.0, cu = 0.0, cw = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const P2& p0 = p[i];
-    const P2& p1 = p[i + 1 < n ? i + 1 : 0];
-    const double c = p0.u * p1.w - p1.u * p0.w;
-    a2 += c;
-    cu += (p0.u + p1.u) * c;
-    cw += (p0.w + p1.w) * c;
-  }
-  if (std::abs(a2) > 0.0) centroid = P2{cu / (3.0 * a2), cw / (3.0 * a2)};
-  return 0.5 * a2;
-}
-
-void plane_basis(const Vec3& n, Vec3& u, Vec3& w) {
-  const Vec3 t = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-  u = n.cross(t).normalized();
-  w = n.cross(u);
-}
-
-// The local extent of a body along n near the common plane, for the depth weighting: the plane
-// of its face most nearly parallel to the common plane (its contact face), if that face is
-// within about 30 degrees of the plane, else flat (the body meets the plane with a corner or an
-// edge, whose section is symmetric about the contact). Between cos = 0.8 and 0.9 the two blend
-// linearly, so the point moves continuously when a face turns past the threshold.
-struct ContactFace {
-  Vec3 normal = Vec3::Zero();
-  double offset = 0.0, inv_cos = 0.0, weight = 0.0;
-  // sign +1: the face of body A facing along n (max n_f . n); -1: B's face facing against n.
-  void pick(const PosedPolyhedron& p, const Vec3& n, double sign) {
-    double best = -2.0;
-    int f_best = -1;
-    for (int f = 0; f < p.num_faces; ++f) {
-      const double c = sign * p.face_normal[f].dot(n);
-      if (c > best) {
-        best = c;
-        f_best = f;
-      }
-    }
-    weight = std::clamp((best - 0.8) / 0.1, 0.0, 1.0);
-    if (weight > 0.0) {
-      normal = p.face_normal[f_best];
-      offset = p.face_offset[f_best];
-      inv_cos = 1.0 / normal.dot(n);
-    }
-  }
-  // Signed distance along n from the point x on the plane to this face (planar), blended with
-  // the flat value `flat` (the support plane's distance from the common plane).
-  double extent(const Vec3& x, double flat) const {
-    if (weight == 0.0) return flat;
-    const double planar = (offset - normal.dot(x)) * inv_cos;
-    return flat + weight * (planar - flat);
-  }
-};
-
-// Contact area and point from the two sections (polygons in the plane basis u, w). The point is
-// the centre of the overlap volume projected on the plane: the centroid of the intersection
-// weighted by the local overlap depth delta(x) = top_A(x) - bottom_B(x) along n, with top_A and
-// bottom_B the contact faces' planes (ContactFace), integrated exactly over the polygon (delta is
-// linear). This is the
-// centre of pressure of a normal pressure proportional to the local overlap (a Winkler layer,
-// the elastic-foundation contact model, Johnson 1985 "Contact Mechanics" sec. 5.9), the point at
-// which the volume-based contact force acts (Feng, Han & Owen 2012, "Energy-conserving contact
-// interaction models for arbitrarily shaped discrete elements", CMAME 205-208:169). Unlike the
-// plain area centroid it moves towards the deeper side when a resting face tilts, giving the
-// restoring moment (k / A_c) J theta of a face contact. a == nullptr: body A is a hull triangle,
-// whose extent along n is its own plane at offset top_a_plane.
-void contact_region(const P2* pa, int na, const P2* pb, int nb, const Vec3& n, const Vec3& u,
-                    const Vec3& w, const Vec3& fallback, const PosedPolyhedron* a,
-                    double top_a_plane, const PosedPolyhedron& b, CommonPlaneResult& r) {
-  std::array<P2, 2 * kMaxSectionPoints> inter;
-  const int ni = (na >= 3 && nb >= 3) ? clip_convex(pa, na, pb, nb, inter.data()) : 0;
-  P2 c{0.0, 0.0};
-  double area = ni >= 3 ? polygon_area_centroid(inter.data(), ni, c) : 0.0;
-  if (!(area > 0.0)) {
-    // Degenerate region (edge-edge or vertex contact): the mean of both sections' points.
-    area = 0.0;
-    c = P2{0.0, 0.0};
-    const int m = na + nb;
-    if (m == 0) c = P2{u.dot(fallback), w.dot(fallback)};  // round-off only: no crossing found
-    for (int i = 0; i < na; ++i) c = P2{c.u + pa[i].u / m, c.w + pa[i].w / m};
-    for (int i = 0; i < nb; ++i) c = P2{c.u + pb[i].u / m, c.w + pb[i].w / m};
-  } else {
-    // Local overlap depth delta = top_A - bottom_B at each vertex of the intersection, from the
-    // two contact faces' planes. The plane bisects the overlap, so the support planes lie at
-    // +/- d/2 from it.
-    ContactFace fa, fb;
-    if (a != nullptr) fa.pick(*a, n, 1.0);
-    fb.pick(b, n, -1.0);
-    const double half = 0.5 * r.depth_m;
-    const double top_flat = a != nullptr ? half : top_a_plane - r.plane_offset_m;
-    const Vec3 o = r.plane_offset_m * n;
-    std::array<double, 2 * kMaxSectionPoints> depth;
-    for (int i = 0; i < ni; ++i) {
-      const Vec3 p = o + inter[i].u * u + inter[i].w * w;
-      depth[i] = std::max(0.0, fa.extent(p, top_flat) - fb.extent(p, -half));
-    }
-    // Fan triangles from vertex 0 with depth linear on each: int delta dA = T (d0 + d1 + d2) / 3
-    // and int delta x dA = T/12 [(d0 + d1 + d2)(x0 + x1 + x2) + d0 x0 + d1 x1 + d2 x2] (the
-    // linear-triangle mass matrix, int phi_i phi_j dA = T (1 + delta_ij) / 12). Exact for a face
-    // contact, where delta is linear over the whole region.
-    double vol = 0.0, mu = 0.0, mw = 0.0;
-    for (int i = 1; i + 1 < ni; ++i) {
-      const P2& p0 = inter[0];
-      const P2& p1 = inter[i];
-      const P2& p2 = inter[i + 1];
-      const double t = 0.5 * cross2(p0, p1, p2);
-      const double d0 = depth[0], d1 = depth[i], d2 = depth[i + 1];
-      const double ds = d0 + d1 + d2;
-      vol += t * ds / 3.0;
-      mu += t / 12.0 * (ds * (p0.u + p1.u + p2.u) + d0 * p0.u + d1 * p1.u + d2 * p2.u);
-      mw += t / 12.0 * (ds * (p0.w + p1.w + p2.w) + d0 * p0.w + d1 * p1.w + d2 * p2.w);
-    }
-    if (vol > 1e-12 * area * r.depth_m) c = P2{mu / vol, mw / vol};
-  }
-  r.area_m2 = area;
-  r.point = r.plane_offset_m * n + c.u * u + c.w * w;
-}
-
-struct Search {
-  const PosedPolyhedron& a;
-  const PosedPolyhedron& b;
-  double best_gap = -1e300;
-  Vec3 best_n = Vec3::UnitX();
-  // Each returns true if its candidate separates the bodies (the search can stop).
-  // A face normal of A: max over A is the face's own offset, one support loop is enough.
-  bool consider_face_a(int f) {
-    const Vec3& n = a.face_normal[f];
-    return take(n, b.min_dot(n) - a.face_offset[f]);
-  }
-  // A reversed face normal of B: min over B of -n_B . x is -offset.
-  bool consider_face_b(int f) {
-    const Vec3 n = -b.face_normal[f];
-    return take(n, -b.face_offset[f] - a.max_dot(n));
-  }
-  bool take(const Vec3& n, double g) {
-    if (g > best_gap) {
-      best_gap = g;
-      best_n = n;
-    }
-    return g > 0.0;
-  }
-};
-
-// A separated pair: the separating axis found (normal) and the gap along it (-depth), so callers
-// can cache the axis and test it first next time.
-CommonPlaneResult& separated(const Search& s, CommonPlaneResult& r) {
-  r.normal = s.best_n;
-  r.depth_m = -s.best_gap;
-  return r;
-}
-
-// The warm search's candidates, gathered first and evaluated together: the support values of a
-// batch are computed four candidates at a time over each body's vertices (two-lane vector
-// registers, instead of one latency-bound loop per candidate), then taken in the order the
-// sequential search takes them, with the same arithmetic per value, so the result is bit for bit
-// that of evaluating them one at a time.
-struct CandidateBatch {
-  static constexpr int kCapacity = 32;
-  enum Kind : std::uint8_t { kGeneral, kFaceA, kFaceB };
-  int count = 0;
-  // Room for a last chunk's padding lanes past the capacity.
-  alignas(16) std::array<double, kCapacity + 3> nx, ny, nz, max_a, min_b;
-  std::array<double, kCapacity> offset;
-  std::array<Kind, kCapacity> kind;
-  bool full() const { return count == kCapacity; }
-  void add(const Vec3& n, Kind k, double face_offset) {
-    nx[count] = n.x();
-    ny[count] = n.y();
-    nz[count] = n.z();
-    offset[count] = face_offset;
-    kind[count] = k;
-    ++count;
-  }
-  // max over A's (ring) vertices of n . a, min over B's, each plus the extrusion's share: the
-  // arithmetic of PosedPolyhedron::max_dot / min_dot, per candidate. A chunk of four candidates
-  // keeps its running max and min in registers over all the vertices; an inner loop over the
-  // whole batch instead stored and reloaded every accumulator at every vertex (5 % of the bench's
-  // step). The lanes past the count hold a zero normal; their results are never read.
-  static constexpr int kChunk = 4;  // candidates per chunk: two V2
-  static_assert(kChunk == 4);       // the padding lanes above and the two V2 below
-  void support(const PosedPolyhedron& a, const PosedPolyhedron& b) {
-    const int k = count;
-    const int padded = (k + kChunk - 1) / kChunk * kChunk;
-    for (int c = k; c < k + kChunk - 1; ++c) nx[c] = ny[c] = nz[c] = 0.0;  // fixed count: no memset
-    for (int c0 = 0; c0 < padded; c0 += kChunk) {
-      const V2 x0{nx[c0], nx[c0 + 1]}, x1{nx[c0 + 2], nx[c0 + 3]};
-      const V2 y0{ny[c0], ny[c0 + 1]}, y1{ny[c0 + 2], ny[c0 + 3]};
-      const V2 z0{nz[c0], nz[c0 + 1]}, z1{nz[c0 + 2], nz[c0 + 3]};
-      V2 hi0{-1e300, -1e300}, hi1 = hi0, lo0{1e300, 1e300}, lo1 = lo0;
-      for (int i = 0; i < a.ring_vertices; ++i) {
-        const double x = a.x[i], y = a.y[i], z = a.z[i];
-        const V2 v0 = x0 * x + y0 * y + z0 * z, v1 = x1 * x + y1 * y + z1 * z;
-        hi0 = v0 > hi0 ? v0 : hi0;
-        hi1 = v1 > hi1 ? v1 : hi1;
-      }
-      for (int i = 0; i < b.ring_vertices; ++i) {
-        const double x = b.x[i], y = b.y[i], z = b.z[i];
-        const V2 v0 = x0 * x + y0 * y + z0 * z, v1 = x1 * x + y1 * y + z1 * z;
-        lo0 = v0 < lo0 ? v0 : lo0;
-        lo1 = v1 < lo1 ? v1 : lo1;
-      }
-      max_a[c0] = hi0[0];
-      max_a[c0 + 1] = hi0[1];
-      max_a[c0 + 2] = hi1[0];
-      max_a[c0 + 3] = hi1[1];
-      min_b[c0] = lo0[0];
-      min_b[c0 + 1] = lo0[1];
-      min_b[c0 + 2] = lo1[0];
-      min_b[c0 + 3] = lo1[1];
-    }
-    const Vec3 ea = a.extrude, eb = b.extrude;
-    for (int c = 0; c < k; ++c) {
-      const double e_a = nx[c] * ea.x() + ny[c] * ea.y() + nz[c] * ea.z();
-      const double e_b = nx[c] * eb.x() + ny[c] * eb.y() + nz[c] * eb.z();
-      max_a[c] += e_a > 0.0 ? e_a : 0.0;
-      min_b[c] += e_b < 0.0 ? e_b : 0.0;
-    }
-  }
-  // Takes the batch in order into the search; true if a candidate separates the bodies.
-  bool flush(Search& s) {
-    if (count == 0) return false;
-    support(s.a, s.b);
-    const int k = count;
-    count = 0;
-    for (int c = 0; c < k; ++c) {
-      const double g = kind[c] == kFaceA   ? min_b[c] - offset[c]
-                       : kind[c] == kFaceB ? -offset[c] - max_a[c]
-                                           : min_b[c] - max_a[c];
-      if (s.take(Vec3(nx[c], ny[c], nz[c]), g)) return true;
-    }
-    return false;
-  }
-};
-
-// Bit f set where sign * face_normal[f] . n0 >= cone: the faces whose normal lies in the warm
-// cone (num_faces <= kMaxPolyFaces = 64).
-std::uint64_t cone_mask(const PosedPolyhedron& p, const Vec3& n0, double sign, double cone) {
-  std::uint64_t m = 0;
-  for (int f = 0; f < p.num_faces; ++f)
-    m |= std::uint64_t{sign * p.face_normal[f].dot(n0) >= cone} << f;
-  return m;
-}
-
-// The edge directions that can enter an edge-pair normal in the cone (|e . n0| <= band), in index
-// order into out; returns their count. Branch-free: every index is written, the count decides.
-int band_edges(const PosedPolyhedron& p, const Vec3& n0, double band, int* out) {
-  int k = 0;
-  for (int i = 0; i < p.num_edge_dirs; ++i) {
-    out[k] = i;
-    k += std::abs(p.edge_dir[i].dot(n0)) <= band ? 1 : 0;
-  }
-  return k;
-}
-
 }  // namespace
 
 CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& b,
                                const Vec3* warm_normal, const CommonPlaneOptions& options) {
-  // By the separating-axis theorem for convex polyhedra, the maximum of g over all directions is
-  // attained, when the bodies overlap, at a face normal of the Minkowski difference A - B: a face
-  // normal of A, a reversed face normal of B, or a cross product of an edge direction of A with
-  // one of B (Gottschalk et al. 1996, OBBTree, SIGGRAPH, sec. 4; the candidate planes FCP moves
-  // between). The best candidate is the exact common plane; a separating one ends the search.
-  // Warm start (Nezami et al. 2004: iterate from the previous common plane) keeps only candidates
-  // within a cone around the previous normal: the contact stays on its continuous branch, and a
-  // persisting contact costs a handful of candidates instead of all of them.
-  CommonPlaneResult r;
-  Search s{a, b};
-  const Vec3 ab = b.centre - a.centre;
-  const bool warm = warm_normal != nullptr;
-  const Vec3 n0 = warm ? warm_normal->normalized() : Vec3::Zero();
-  const double cone = options.warm_cone_cos;
-  // An edge direction e can enter a candidate e x e' within the cone only if |e . n0| <= sin.
-  const double edge_band = std::sqrt(std::max(0.0, 1.0 - cone * cone));
-  std::array<int, core::kMaxPolyEdgeDirections> ea, eb;
-  int na = 0, nb = 0;
-  if (warm) {
-    // A warm search evaluates every candidate of the cone unless one separates: batched.
-    CandidateBatch batch;
-    const auto add = [&](const Vec3& n, CandidateBatch::Kind k, double offset) {
-      batch.add(n, k, offset);
-      return batch.full() && batch.flush(s);
-    };
-    if (add(n0, CandidateBatch::kGeneral, 0.0)) return separated(s, r);
-    // Each filter first computes its test for every face or edge (a loop without branches, as
-    // bit masks), then visits only the few that pass, in index order: a branch per face and
-    // edge was a large share of the mispredicted branches.
-    for (std::uint64_t m = cone_mask(a, n0, 1.0, cone); m != 0; m &= m - 1) {
-      const int f = std::countr_zero(m);
-      if (add(a.face_normal[f], CandidateBatch::kFaceA, a.face_offset[f])) return separated(s, r);
-    }
-    for (std::uint64_t m = cone_mask(b, n0, -1.0, cone); m != 0; m &= m - 1) {
-      const int f = std::countr_zero(m);
-      if (add(-b.face_normal[f], CandidateBatch::kFaceB, b.face_offset[f])) return separated(s, r);
-    }
-    na = band_edges(a, n0, edge_band, ea.data());
-    nb = band_edges(b, n0, edge_band, eb.data());
-    // B's band edges as structure of arrays, so the cone test over all of them vectorises.
-    std::array<double, core::kMaxPolyEdgeDirections> bx, by, bz;
-    for (int j = 0; j < nb; ++j) {
-      bx[j] = b.edge_dir[eb[j]].x();
-      by[j] = b.edge_dir[eb[j]].y();
-      bz[j] = b.edge_dir[eb[j]].z();
-    }
-    const double cone2 = cone * cone;
-    // Per pair (A's band edge i, B's band edge j): the cross product, its squared length and its
-    // component along n0, computed for every j without a branch, then taken for the pairs kept.
-    // The expressions are those of Eigen's cross(), squaredNorm() and dot(), in the same order,
-    // so the candidates are bit for bit those of testing each edge pair one at a time.
-    std::array<double, core::kMaxPolyEdgeDirections> cx, cy, cz, len2, along;
-    std::array<std::uint8_t, core::kMaxPolyEdgeDirections> keep;
-    for (int i = 0; i < na; ++i) {
-      const Vec3& e = a.edge_dir[ea[i]];
-      const double ex = e.x(), ey = e.y(), ez = e.z();
-      for (int j = 0; j < nb; ++j) {
-        cx[j] = ey * bz[j] - ez * by[j];
-        cy[j] = ez * bx[j] - ex * bz[j];
-        cz[j] = ex * by[j] - ey * bx[j];
-        len2[j] = cx[j] * cx[j] + cy[j] * cy[j] + cz[j] * cz[j];
-        along[j] = cx[j] * n0.x() + cy[j] * n0.y() + cz[j] * n0.z();
-        // Parallel edges (covered by the face normals) and normals outside the cone drop out.
-        // A bitwise and of the two tests as integers: no branch.
-        const int not_parallel = !(len2[j] < 1e-12);
-        const int in_cone = !(along[j] * along[j] < cone2 * len2[j]);
-        keep[j] = static_cast<std::uint8_t>(not_parallel & in_cone);
-      }
-      for (int j = 0; j < nb; ++j) {
-        if (keep[j] == 0) continue;
-        Vec3 n(cx[j], cy[j], cz[j]);
-        if (along[j] < 0.0) n = -n;
-        n *= 1.0 / std::sqrt(len2[j]);  // one division instead of three
-        if (add(n, CandidateBatch::kGeneral, 0.0)) return separated(s, r);
-      }
-    }
-    if (batch.flush(s)) return separated(s, r);
-  } else {
-    // A cold search on a pair that does not touch usually ends at a face normal: those one at a
-    // time. The edge pairs (most of the candidates: 60 of a pair of octagonal prisms' 80) are
-    // batched as the warm ones are; a pair that reaches them mostly touches (a new contact),
-    // and then every candidate is evaluated anyway.
-    for (int f = 0; f < a.num_faces; ++f) {
-      if (s.consider_face_a(f)) return separated(s, r);
-    }
-    for (int f = 0; f < b.num_faces; ++f) {
-      if (s.consider_face_b(f)) return separated(s, r);
-    }
-    CandidateBatch batch;
-    for (int i = 0; i < a.num_edge_dirs; ++i) {
-      for (int j = 0; j < b.num_edge_dirs; ++j) {
-        Vec3 n = a.edge_dir[i].cross(b.edge_dir[j]);
-        const double len2 = n.squaredNorm();
-        if (len2 < 1e-12) continue;  // parallel edges: covered by the face normals
-        // Oriented from A to B by the centre-to-centre vector (Gottschalk et al. 1996).
-        if (n.dot(ab) < 0.0) n = -n;
-        n *= 1.0 / std::sqrt(len2);
-        batch.add(n, CandidateBatch::kGeneral, 0.0);
-        if (batch.full() && batch.flush(s)) return separated(s, r);
-      }
-    }
-    if (batch.flush(s)) return separated(s, r);
-  }
-  const Vec3 n = s.best_n;
-  std::array<double, core::kMaxPolyVertices> sa, sb;
-  const double ha = support_values_extreme<1>(a, n, sa.data());
-  const double hb = support_values_extreme<-1>(b, n, sb.data());
-  r.normal = n;
-  r.depth_m = ha - hb;
-  r.plane_offset_m = 0.5 * (ha + hb);  // the plane bisects the overlap (Hopkins' common plane)
-  if (!(r.depth_m > 0.0)) return r;
-  r.in_contact = true;
-  Vec3 u, w;
-  plane_basis(n, u, w);
-  std::array<P2, core::kMaxPolyEdges + 1> pa, pb;
-  // Both bodies' cross-sections by the common plane; A_c is the area of their intersection. The
-  // plane lies d/2 inside each body, so each section is that body's contact face (face contact)
-  // or the cut through its penetrating corner or edge.
-  const int npa = plane_section(a, sa.data(), r.plane_offset_m, u, w, pa.data());
-  const int npb = plane_section(b, sb.data(), r.plane_offset_m, u, w, pb.data());
-  contact_region(pa.data(), npa, pb.data(), npb, n, u, w, 0.5 * (a.centre + b.centre), &a, 0.0, b,
-                 r);
-  return r;
+  return common_plane(a, b, warm_normal, options, narrowphase_isa());
+}
+
+CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& b,
+                               const Vec3* warm_normal, const CommonPlaneOptions& options,
+                               NarrowphaseIsa isa) {
+  require_available(isa);
+#if ICESIM_NARROWPHASE_AVX
+  if (isa == NarrowphaseIsa::kAvx) return isa_avx::common_plane(a, b, warm_normal, options);
+#endif
+  return isa_baseline::common_plane(a, b, warm_normal, options);
 }
 
 CommonPlaneResult common_plane_triangle(const Vec3& t0, const Vec3& t1, const Vec3& t2, int panel,
                                         const PosedPolyhedron& b) {
-  CommonPlaneResult r;
-  r.panel = panel;
-  Vec3 n = (t1 - t0).cross(t2 - t0);
-  const double len = n.norm();
-  if (!(len > 0.0)) return r;  // degenerate panel
-  n /= len;
-  const double ha = n.dot(t0);
-  const double hb = b.min_dot(n);
-  r.normal = n;
-  r.depth_m = ha - hb;
-  r.plane_offset_m = 0.5 * (ha + hb);
-  // No contact unless B is on the water side and straddles the panel's plane: a body wholly
-  // behind the plane belongs to panels on another side of the hull.
-  if (!(r.depth_m > 0.0) || !(b.max_dot(n) > ha)) return r;
-  Vec3 u, w;
-  plane_basis(n, u, w);
-  std::array<P2, 3> tri{P2{u.dot(t0), w.dot(t0)}, P2{u.dot(t1), w.dot(t1)},
-                        P2{u.dot(t2), w.dot(t2)}};
-  // (u, w, n) is right-handed and the triangle is CCW about n, so tri is CCW in (u, w).
-  std::array<P2, core::kMaxPolyEdges + 1> pb;
-  std::array<double, core::kMaxPolyVertices> sb;
-  support_values(b, n, sb.data());
-  // B's cross-section by the common plane, clipped to the triangle.
-  const int nb = plane_section(b, sb.data(), r.plane_offset_m, u, w, pb.data());
-  contact_region(tri.data(), 3, pb.data(), nb, n, u, w, b.centre, nullptr, ha, b, r);
-  r.in_contact = r.area_m2 > 0.0;
-  return r;
+  return common_plane_triangle(t0, t1, t2, panel, b, narrowphase_isa());
+}
+
+CommonPlaneResult common_plane_triangle(const Vec3& t0, const Vec3& t1, const Vec3& t2, int panel,
+                                        const PosedPolyhedron& b, NarrowphaseIsa isa) {
+  require_available(isa);
+#if ICESIM_NARROWPHASE_AVX
+  if (isa == NarrowphaseIsa::kAvx) return isa_avx::common_plane_triangle(t0, t1, t2, panel, b);
+#endif
+  return isa_baseline::common_plane_triangle(t0, t1, t2, panel, b);
 }
 
 }  // namespace icesim::ice

@@ -30,11 +30,24 @@ struct CommonPlaneOptions {
   double warm_cone_cos = 0.9;  // about 26 degrees
 };
 
+// The instruction sets the kernels are compiled for. common_plane() and common_plane_triangle()
+// use the best one the CPU has; all give the same results bit for bit (the same operations in the
+// same order, no fused multiply-add), so a run does not depend on the machine.
+enum class NarrowphaseIsa { kBaseline, kAvx };
+bool narrowphase_isa_available(NarrowphaseIsa isa);
+NarrowphaseIsa narrowphase_isa();  // the one in use on this CPU
+const char* narrowphase_isa_name(NarrowphaseIsa isa);
+
 // Body A against body B. With warm_normal (the previous step's common-plane normal, A to B) the
 // search is restricted to candidate normals near it: near-O(1) per step for a persisting contact.
 CommonPlaneResult common_plane(const core::PosedPolyhedron& a, const core::PosedPolyhedron& b,
                                const core::Vec3* warm_normal = nullptr,
                                const CommonPlaneOptions& options = {});
+// The same with the kernels of a given instruction set (tests); throws core::RunError if this CPU
+// cannot run them.
+CommonPlaneResult common_plane(const core::PosedPolyhedron& a, const core::PosedPolyhedron& b,
+                               const core::Vec3* warm_normal, const CommonPlaneOptions& options,
+                               NarrowphaseIsa isa);
 
 // Hull triangle (A, vertices counter-clockwise seen from the water side, so that its outward
 // normal points into the water) against a convex body B. The common-plane normal is the
@@ -45,5 +58,8 @@ CommonPlaneResult common_plane(const core::PosedPolyhedron& a, const core::Posed
 CommonPlaneResult common_plane_triangle(const core::Vec3& t0, const core::Vec3& t1,
                                         const core::Vec3& t2, int panel,
                                         const core::PosedPolyhedron& b);
+CommonPlaneResult common_plane_triangle(const core::Vec3& t0, const core::Vec3& t1,
+                                        const core::Vec3& t2, int panel,
+                                        const core::PosedPolyhedron& b, NarrowphaseIsa isa);
 
 }  // namespace icesim::ice

@@ -12,6 +12,7 @@
 
 #include "core/errors.hpp"
 #include "core/huge_page_allocator.hpp"
+#include "ice/common_plane.hpp"
 #include "ice/contact_pipeline.hpp"
 #include "ice/floe_field_generator.hpp"
 #include "ice/floe_shape.hpp"
@@ -40,7 +41,7 @@ std::string ContactBenchmarkResult::report() const {
   o << "floe-steps/s: " << floe_steps_per_core_s << " per core (threads: " << threads << ")\n";
   o << "floes: " << floes << ", concentration: " << concentration << ", steps: " << steps
     << " (after " << settle_steps << " untimed), step: " << step_s << " s, wall: " << wall_s
-    << " s, cpu: " << cpu_s << " s\n";
+    << " s, cpu: " << cpu_s << " s, narrowphase kernels: " << narrowphase_isa << "\n";
   o << "ns per floe-step (per core): " << ns_per_floe_step << "\n";
   const double nf = static_cast<double>(std::max<std::size_t>(floes, 1));
   o << "candidate pairs per floe-step: " << mean_candidate_pairs / nf
@@ -256,6 +257,7 @@ ContactBenchmarkResult run_contact_benchmark(std::size_t n_floes, double concent
   r.concentration = concentration;
   r.steps = steps;
   r.threads = threads;
+  r.narrowphase_isa = narrowphase_isa_name(narrowphase_isa());
   r.step_s = dt;
   r.wall_s = wall;
   const double fs = static_cast<double>(n) * static_cast<double>(steps);

@@ -29,6 +29,7 @@ struct ContactBenchmarkResult {
   double mean_contacts = 0.0;         // floe-floe contacts per step
   double max_heave_m = 0.0;           // largest |z - z_eq| at the end (sanity)
   std::size_t settle_steps = 0;       // untimed steps before the timed ones
+  std::string narrowphase_isa;        // the common-plane kernels this CPU runs (baseline, avx)
   // Contacts per floe-step over the first and the last tenth of the timed steps: the pack settles
   // for thousands of steps (docs/contact.md, "The fifth round"), and a figure taken while it
   // still settles is not that of the settled pack.

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "core/convex_polyhedron.hpp"
@@ -415,6 +417,71 @@ TEST(CommonPlane, BatchedWarmSearchEqualsTheSequentialSearchBitForBit) {
   EXPECT_GT(contacts, 200);
   EXPECT_GT(separated, 50);
   EXPECT_GT(large, 50);
+}
+
+// Every bit of a result: the kernel copies must agree exactly, not to a tolerance.
+bool same_bits(const CommonPlaneResult& x, const CommonPlaneResult& y) {
+  const auto eq = [](double u, double v) {
+    return std::bit_cast<std::uint64_t>(u) == std::bit_cast<std::uint64_t>(v);
+  };
+  const auto eq3 = [&](const Vec3& u, const Vec3& v) {
+    return eq(u.x(), v.x()) && eq(u.y(), v.y()) && eq(u.z(), v.z());
+  };
+  return x.in_contact == y.in_contact && x.panel == y.panel && eq(x.depth_m, y.depth_m) &&
+         eq(x.area_m2, y.area_m2) && eq(x.plane_offset_m, y.plane_offset_m) &&
+         eq3(x.normal, y.normal) && eq3(x.point, y.point);
+}
+
+// The AVX copy of the kernels (used where the CPU has AVX) against the baseline copy: the same
+// results bit for bit on cold and warm searches of touching, separated, prism and many-faced
+// pairs, so a run does not depend on the machine it runs on.
+TEST(CommonPlane, AvxKernelsEqualTheBaselineBitForBit) {
+  ASSERT_TRUE(narrowphase_isa_available(NarrowphaseIsa::kBaseline));
+  if (!narrowphase_isa_available(NarrowphaseIsa::kAvx)) GTEST_SKIP() << "this CPU has no AVX";
+  EXPECT_EQ(narrowphase_isa(), NarrowphaseIsa::kAvx);  // the best available is the one in use
+  testing::Rng rng(4711);
+  int contacts = 0, compared = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    Pair p = make_pair(rng, rng.uniform(-0.05, 0.1));
+    if (trial % 3 == 2) make_sphere_hull_pair(rng, 2.5, 3.2, p);
+    const CommonPlaneOptions options;
+    const CommonPlaneResult cold =
+        common_plane(p.wa, p.wb, nullptr, options, NarrowphaseIsa::kBaseline);
+    const Vec3 warm = (cold.normal + rng.uniform(0.0, 0.3) * rng.unit_vector()).normalized();
+    for (const Vec3* w : {static_cast<const Vec3*>(nullptr), &warm}) {
+      const CommonPlaneResult base =
+          common_plane(p.wa, p.wb, w, options, NarrowphaseIsa::kBaseline);
+      const CommonPlaneResult avx = common_plane(p.wa, p.wb, w, options, NarrowphaseIsa::kAvx);
+      ASSERT_TRUE(same_bits(base, avx)) << "trial " << trial << (w ? " warm" : " cold");
+      // The default entry point is the AVX copy here.
+      ASSERT_TRUE(same_bits(common_plane(p.wa, p.wb, w, options), avx)) << "trial " << trial;
+      ++compared;
+      contacts += base.in_contact ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(compared, 600);
+  EXPECT_GT(contacts, 250);  // both outcomes, many of them contacts with sections and regions
+  EXPECT_LT(contacts, 590);
+  // A floe against hull triangles through its middle (the triangle path: section clipped to the
+  // panel).
+  int panel_contacts = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const ConvexPolyhedron floe = testing::random_prism(rng);
+    Pose pose;
+    pose.orientation = rng.rotation();
+    PosedPolyhedron b;
+    floe.transform_into(pose, b);
+    const Vec3 c = b.centre + 0.3 * rng.unit_vector();
+    const Vec3 t0 = c + 3.0 * rng.unit_vector(), t1 = c + 3.0 * rng.unit_vector(),
+               t2 = c + 3.0 * rng.unit_vector();
+    const CommonPlaneResult base =
+        common_plane_triangle(t0, t1, t2, 5, b, NarrowphaseIsa::kBaseline);
+    const CommonPlaneResult avx = common_plane_triangle(t0, t1, t2, 5, b, NarrowphaseIsa::kAvx);
+    ASSERT_TRUE(same_bits(base, avx)) << "triangle trial " << trial;
+    ASSERT_TRUE(same_bits(common_plane_triangle(t0, t1, t2, 5, b), avx)) << "trial " << trial;
+    panel_contacts += base.in_contact ? 1 : 0;
+  }
+  EXPECT_GT(panel_contacts, 50);
 }
 
 std::vector<Eigen::Vector2d> square(double half) {
