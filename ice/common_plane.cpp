@@ -23,6 +23,7 @@ namespace icesim::ice {
 using core::PosedPolyhedron;
 using core::Vec3;
 
+#define ICESIM_KERNELS_AVX 0
 namespace isa_baseline {
 #include "ice/common_plane_kernels.inc"
 }  // namespace isa_baseline
@@ -38,6 +39,8 @@ namespace isa_baseline {
 #pragma GCC push_options
 #pragma GCC target("avx")
 #endif
+#undef ICESIM_KERNELS_AVX
+#define ICESIM_KERNELS_AVX 1
 namespace isa_avx {
 #include "ice/common_plane_kernels.inc"
 }  // namespace isa_avx

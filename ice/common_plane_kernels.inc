@@ -361,8 +361,8 @@ struct CandidateBatch {
   static constexpr int kCapacity = 32;
   enum Kind : std::uint8_t { kGeneral, kFaceA, kFaceB };
   int count = 0;
-  // Room for a last chunk's padding lanes past the capacity.
-  alignas(16) std::array<double, kCapacity + 3> nx, ny, nz, max_a, min_b;
+  // Room for a last chunk's padding lanes past the capacity (chunks of up to 8).
+  alignas(32) std::array<double, kCapacity + 7> nx, ny, nz, max_a, min_b;
   std::array<double, kCapacity> offset;
   std::array<Kind, kCapacity> kind;
   bool full() const { return count == kCapacity; }
@@ -375,41 +375,49 @@ struct CandidateBatch {
     ++count;
   }
   // max over A's (ring) vertices of n . a, min over B's, each plus the extrusion's share: the
-  // arithmetic of PosedPolyhedron::max_dot / min_dot, per candidate. A chunk of four candidates
-  // keeps its running max and min in registers over all the vertices; an inner loop over the
-  // whole batch instead stored and reloaded every accumulator at every vertex (5 % of the bench's
-  // step). The lanes past the count hold a zero normal; their results are never read.
-  static constexpr int kChunk = 4;  // candidates per chunk: two V2
-  static_assert(kChunk == 4);       // the padding lanes above and the two V2 below
+  // arithmetic of PosedPolyhedron::max_dot / min_dot, per candidate. A chunk of candidates keeps
+  // its running maxima and minima in vector registers over all the vertices (two registers of
+  // two lanes, or with AVX of four); an inner loop over the whole batch instead stored and
+  // reloaded every accumulator at every vertex (5 % of the bench's step). The lanes past the count
+  // hold a zero normal; their results are never read.
+#if ICESIM_KERNELS_AVX
+  using Lanes = double __attribute__((vector_size(32)));
+#else
+  using Lanes = V2;
+#endif
+  static constexpr int kWidth = sizeof(Lanes) / sizeof(double);
+  static constexpr int kChunk = 2 * kWidth;  // candidates per chunk: two registers
   void support(const PosedPolyhedron& a, const PosedPolyhedron& b) {
     const int k = count;
     const int padded = (k + kChunk - 1) / kChunk * kChunk;
     for (int c = k; c < k + kChunk - 1; ++c) nx[c] = ny[c] = nz[c] = 0.0;  // fixed count: no memset
+    // Plain copies to and from the arrays (no function returning a vector: its ABI would
+    // depend on the target).
     for (int c0 = 0; c0 < padded; c0 += kChunk) {
-      const V2 x0{nx[c0], nx[c0 + 1]}, x1{nx[c0 + 2], nx[c0 + 3]};
-      const V2 y0{ny[c0], ny[c0 + 1]}, y1{ny[c0 + 2], ny[c0 + 3]};
-      const V2 z0{nz[c0], nz[c0 + 1]}, z1{nz[c0 + 2], nz[c0 + 3]};
-      V2 hi0{-1e300, -1e300}, hi1 = hi0, lo0{1e300, 1e300}, lo1 = lo0;
+      Lanes x0, x1, y0, y1, z0, z1;
+      std::memcpy(&x0, &nx[c0], sizeof x0);
+      std::memcpy(&x1, &nx[c0 + kWidth], sizeof x1);
+      std::memcpy(&y0, &ny[c0], sizeof y0);
+      std::memcpy(&y1, &ny[c0 + kWidth], sizeof y1);
+      std::memcpy(&z0, &nz[c0], sizeof z0);
+      std::memcpy(&z1, &nz[c0 + kWidth], sizeof z1);
+      Lanes hi0 = x0 * 0.0 - 1e300, hi1 = hi0, lo0 = x0 * 0.0 + 1e300, lo1 = lo0;
       for (int i = 0; i < a.ring_vertices; ++i) {
         const double x = a.x[i], y = a.y[i], z = a.z[i];
-        const V2 v0 = x0 * x + y0 * y + z0 * z, v1 = x1 * x + y1 * y + z1 * z;
+        const Lanes v0 = x0 * x + y0 * y + z0 * z, v1 = x1 * x + y1 * y + z1 * z;
         hi0 = v0 > hi0 ? v0 : hi0;
         hi1 = v1 > hi1 ? v1 : hi1;
       }
       for (int i = 0; i < b.ring_vertices; ++i) {
         const double x = b.x[i], y = b.y[i], z = b.z[i];
-        const V2 v0 = x0 * x + y0 * y + z0 * z, v1 = x1 * x + y1 * y + z1 * z;
+        const Lanes v0 = x0 * x + y0 * y + z0 * z, v1 = x1 * x + y1 * y + z1 * z;
         lo0 = v0 < lo0 ? v0 : lo0;
         lo1 = v1 < lo1 ? v1 : lo1;
       }
-      max_a[c0] = hi0[0];
-      max_a[c0 + 1] = hi0[1];
-      max_a[c0 + 2] = hi1[0];
-      max_a[c0 + 3] = hi1[1];
-      min_b[c0] = lo0[0];
-      min_b[c0 + 1] = lo0[1];
-      min_b[c0 + 2] = lo1[0];
-      min_b[c0 + 3] = lo1[1];
+      std::memcpy(&max_a[c0], &hi0, sizeof hi0);
+      std::memcpy(&max_a[c0 + kWidth], &hi1, sizeof hi1);
+      std::memcpy(&min_b[c0], &lo0, sizeof lo0);
+      std::memcpy(&min_b[c0 + kWidth], &lo1, sizeof lo1);
     }
     const Vec3 ea = a.extrude, eb = b.extrude;
     for (int c = 0; c < k; ++c) {
