@@ -622,4 +622,3 @@ CommonPlaneResult common_plane_triangle(const Vec3& t0, const Vec3& t1, const Ve
   r.in_contact = r.area_m2 > 0.0;
   return r;
 }
-
