@@ -1,6 +1,7 @@
 #include "ice/contact_pipeline.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -76,10 +77,25 @@ ContactPipeline::ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes
     ps.faces = sh.num_faces();
     ps.edge_dirs = static_cast<int>(sh.edge_directions().size());
     const auto put = [&](const Vec3& v) { packed_.insert(packed_.end(), {v.x(), v.y(), v.z()}); };
-    for (const Vec3& v : sh.vertices()) put(v);
-    for (int f = 0; f < ps.faces; ++f) {
-      put(sh.face_normals()[f]);
-      packed_.push_back(sh.face_offsets()[f]);
+    if (packs_as_prism(sh)) {
+      const int m = sh.prism_sides();
+      ps.prism_sides = m;
+      for (int k = 0; k < m; ++k)
+        packed_.insert(packed_.end(), {sh.vertices()[k].x(), sh.vertices()[k].y()});
+      packed_.insert(packed_.end(), {sh.prism_z_bottom_m(), sh.prism_z_top_m()});
+      for (int f = 0; f < 2; ++f) {  // bottom and top: (0, 0, -1) is stored with its -0s
+        put(sh.face_normals()[f]);
+        packed_.push_back(sh.face_offsets()[f]);
+      }
+      for (int f = 2; f < ps.faces; ++f)
+        packed_.insert(packed_.end(),
+                       {sh.face_normals()[f].x(), sh.face_normals()[f].y(), sh.face_offsets()[f]});
+    } else {
+      for (const Vec3& v : sh.vertices()) put(v);
+      for (int f = 0; f < ps.faces; ++f) {
+        put(sh.face_normals()[f]);
+        packed_.push_back(sh.face_offsets()[f]);
+      }
     }
     for (const Vec3& e : sh.edge_directions()) put(e);
   }
@@ -114,6 +130,26 @@ std::size_t ContactPipeline::add_hull(core::TriangleMesh mesh) {
   return hulls_.size() - 1;
 }
 
+// A prism's body-frame data as from_prism makes it, bit for bit (the compact packed layout
+// rebuilds exactly these values): bottom ring k and top ring n + k at the same (x, y) and at the
+// two z levels, bottom and top faces first, then the side faces with a normal z of +0.
+bool ContactPipeline::packs_as_prism(const core::ConvexPolyhedron& shape) {
+  const int m = shape.prism_sides();
+  if (m <= 0 || shape.num_vertices() != 2 * m || shape.num_faces() != m + 2) return false;
+  const auto same = [](double a, double b) {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+  };
+  const auto& v = shape.vertices();
+  for (int k = 0; k < m; ++k) {
+    if (!same(v[k].z(), shape.prism_z_bottom_m()) || !same(v[m + k].z(), shape.prism_z_top_m()) ||
+        !same(v[m + k].x(), v[k].x()) || !same(v[m + k].y(), v[k].y()))
+      return false;
+  }
+  for (int f = 2; f < m + 2; ++f)
+    if (!same(shape.face_normals()[f].z(), 0.0)) return false;
+  return true;
+}
+
 void ContactPipeline::pose_packed(std::size_t i, const core::Pose& pose,
                                   core::PosedPolyhedron& out) const {
   // Mirrors core::ConvexPolyhedron::transform_into expression for expression (bit-identical).
@@ -126,15 +162,39 @@ void ContactPipeline::pose_packed(std::size_t i, const core::Pose& pose,
   out.num_vertices = ps.vertices;
   out.num_faces = ps.faces;
   out.num_edge_dirs = ps.edge_dirs;
-  for (int k = 0; k < ps.vertices; ++k, d += 3) {
-    const Vec3 g = r * Vec3(d[0], d[1], d[2]) + t;
-    out.x[k] = g.x();
-    out.y[k] = g.y();
-    out.z[k] = g.z();
-  }
-  for (int f = 0; f < ps.faces; ++f, d += 4) {
-    out.face_normal[f] = r * Vec3(d[0], d[1], d[2]);
-    out.face_offset[f] = d[3] + out.face_normal[f].dot(t);  // n.(R v + t)
+  if (const int m = ps.prism_sides; m > 0) {
+    // The same vertex and normal values as the full layout's, so the same bits.
+    const double zb = d[2 * m], zt = d[2 * m + 1];
+    for (int k = 0; k < m; ++k, d += 2) {
+      const Vec3 gb = r * Vec3(d[0], d[1], zb) + t;
+      const Vec3 gt = r * Vec3(d[0], d[1], zt) + t;
+      out.x[k] = gb.x();
+      out.y[k] = gb.y();
+      out.z[k] = gb.z();
+      out.x[m + k] = gt.x();
+      out.y[m + k] = gt.y();
+      out.z[m + k] = gt.z();
+    }
+    d += 2;
+    for (int f = 0; f < 2; ++f, d += 4) {
+      out.face_normal[f] = r * Vec3(d[0], d[1], d[2]);
+      out.face_offset[f] = d[3] + out.face_normal[f].dot(t);
+    }
+    for (int f = 2; f < ps.faces; ++f, d += 3) {
+      out.face_normal[f] = r * Vec3(d[0], d[1], 0.0);
+      out.face_offset[f] = d[2] + out.face_normal[f].dot(t);
+    }
+  } else {
+    for (int k = 0; k < ps.vertices; ++k, d += 3) {
+      const Vec3 g = r * Vec3(d[0], d[1], d[2]) + t;
+      out.x[k] = g.x();
+      out.y[k] = g.y();
+      out.z[k] = g.z();
+    }
+    for (int f = 0; f < ps.faces; ++f, d += 4) {
+      out.face_normal[f] = r * Vec3(d[0], d[1], d[2]);
+      out.face_offset[f] = d[3] + out.face_normal[f].dot(t);  // n.(R v + t)
+    }
   }
   for (int e = 0; e < ps.edge_dirs; ++e, d += 3) out.edge_dir[e] = r * Vec3(d[0], d[1], d[2]);
   out.centre = r * shape.centre() + t;
@@ -209,11 +269,13 @@ double ContactPipeline::gap_along(std::size_t i, std::size_t j, const Vec3& n) c
     const core::Quat& q = pose.orientation;
     const Vec3 db = q.conjugate() * d;
     const core::ConvexPolyhedron& shape = shapes_[k];
-    const double* v = packed_.data() + packed_shape_[k].offset;  // x, y, z per vertex
+    const double* v = packed_.data() + packed_shape_[k].offset;
     double m = -1e300;
     if (const int ring = shape.prism_sides(); ring > 0) {
-      // A prism: the bottom ring's horizontal support plus the better of the two z levels.
-      for (int i = 0; i < ring; ++i, v += 3) m = std::max(m, v[0] * db.x() + v[1] * db.y());
+      // A prism: the bottom ring's horizontal support plus the better of the two z levels. The
+      // ring is (x, y) pairs in the compact layout, (x, y, z) triples in the full one.
+      const int stride = packed_shape_[k].prism_sides > 0 ? 2 : 3;
+      for (int i = 0; i < ring; ++i, v += stride) m = std::max(m, v[0] * db.x() + v[1] * db.y());
       m += std::max(shape.prism_z_bottom_m() * db.z(), shape.prism_z_top_m() * db.z());
     } else {
       for (int i = 0; i < packed_shape_[k].vertices; ++i, v += 3)

@@ -127,6 +127,10 @@ class ContactPipeline {
   void pose_floe(const FloeSoA& floes, std::size_t i, core::PosedPolyhedron& out) const;
   CommonPlaneResult probe_pair(const FloeSoA& floes, std::size_t i, std::size_t j) const;
 
+  // Whether a shape is packed in the compact prism layout (from_prism's shapes, checked bit for
+  // bit; PackedShape below): posing reads about a third less for it.
+  static bool packs_as_prism(const core::ConvexPolyhedron& shape);
+
   const ContactTimers& timers() const { return timers_; }
   void reset_timers() { timers_ = {}; }
 
@@ -163,9 +167,13 @@ class ContactPipeline {
   // The body-frame data that posing and the separating-axis test read (vertices, face normals and
   // offsets, edge directions), packed floe after floe in one array in floe order: the floes are
   // neighbours in memory as they are in the pair list, instead of seven heap blocks per shape.
+  // A prism (from_prism's layout, checked bit for bit) is packed without what it repeats: its ring
+  // as (x, y) pairs and the two z levels, its side normals as (x, y, offset) with z = +0: about a
+  // third less to read per posing, which is memory traffic at N = 100 000.
   struct PackedShape {
     std::size_t offset = 0;  // into packed_
     int vertices = 0, faces = 0, edge_dirs = 0;
+    int prism_sides = 0;  // > 0: the compact prism layout
   };
   // shapes_[i].transform_into(pose, out) from the packed copy: the same arithmetic, the same bits.
   void pose_packed(std::size_t i, const core::Pose& pose, core::PosedPolyhedron& out) const;

@@ -105,6 +105,10 @@ TEST(ContactPipeline, PackedPosingIsBitIdenticalToTransformInto) {
     f.qz[i] = 1.001 * q.z();
   }
   const ice::ContactPipeline p(f.shapes, f.mass, f.inertia, default_settings());
+  // The prisms take the compact layout (ring as (x, y), side normals as (x, y, offset)), the
+  // general polyhedron the full one: both are compared below.
+  for (std::size_t i = 0; i < f.x.size(); ++i)
+    EXPECT_EQ(ice::ContactPipeline::packs_as_prism(f.shapes[i]), i != 3) << i;
   for (std::size_t i = 0; i < f.x.size(); ++i) {
     core::PosedPolyhedron a, b;
     p.pose_floe(f.soa(), i, a);
