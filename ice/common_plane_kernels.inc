@@ -401,7 +401,7 @@ struct CandidateBatch {
       std::memcpy(&y1, &ny[c0 + kWidth], sizeof y1);
       std::memcpy(&z0, &nz[c0], sizeof z0);
       std::memcpy(&z1, &nz[c0 + kWidth], sizeof z1);
-      Lanes hi0 = x0 * 0.0 - 1e300, hi1 = hi0, lo0 = x0 * 0.0 + 1e300, lo1 = lo0;
+      Lanes hi0 = Lanes{} - 1e300, hi1 = hi0, lo0 = Lanes{} + 1e300, lo1 = lo0;
       for (int i = 0; i < a.ring_vertices; ++i) {
         const double x = a.x[i], y = a.y[i], z = a.z[i];
         const Lanes v0 = x0 * x + y0 * y + z0 * z, v1 = x1 * x + y1 * y + z1 * z;
