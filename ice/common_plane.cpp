@@ -10,6 +10,10 @@
 
 #include "core/errors.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>  // the section masks' compares (baseline x86-64; VEX-encoded in the AVX copy)
+#endif
+
 // The AVX copy of the kernels: x86-64 with GCC or clang (their target pragmas and runtime CPU
 // check); elsewhere the baseline copy alone.
 #if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))

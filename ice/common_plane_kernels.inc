@@ -103,6 +103,25 @@ double support_values_extreme(const PosedPolyhedron& p, const Vec3& n, double* s
   return best;
 }
 
+// Bit k set where s[k] - h > 0.0, for k < count <= 64: the vertices above a plane. Two values per
+// compare and their sign bits (movmskpd), from the aligned pairs that support_values_extreme
+// stored: a load that spanned two of those stores would wait for them instead of being forwarded
+// (four-wide and misaligned loads measured 2 % slower). The same test as the scalar one (an
+// ordered greater-than: false for NaN).
+std::uint64_t above_mask(const double* s, int count, double h) {
+  std::uint64_t m = 0;
+  int k = 0;
+#if defined(__SSE2__)
+  const __m128d hh = _mm_set1_pd(h), zero = _mm_setzero_pd();
+  for (; k + 1 < count; k += 2) {
+    const __m128d d = _mm_sub_pd(_mm_loadu_pd(s + k), hh);
+    m |= std::uint64_t(static_cast<unsigned>(_mm_movemask_pd(_mm_cmpgt_pd(d, zero)))) << k;
+  }
+#endif
+  for (; k < count; ++k) m |= std::uint64_t{s[k] - h > 0.0} << k;
+  return m;
+}
+
 // Cross-section of body p by the plane n.x = h, projected on (u, w): the crossings of its edges
 // with the plane (Hopkins: clip the bodies' edges against the common plane). sv holds n . v_i.
 int plane_section(const PosedPolyhedron& p, const double* sv, double h, const Vec3& u,
@@ -123,12 +142,9 @@ int plane_section(const PosedPolyhedron& p, const double* sv, double h, const Ve
     // plane, as bit masks: an edge crosses where its two ends differ, so only the few crossing
     // edges are visited (a branch per edge mispredicted often). n <= 32 (kMaxPolyVertices / 2).
     // The hull below does not depend on the order in which the crossings are found.
-    std::uint64_t bottom = 0, top = 0;
-    for (int k = 0; k < n; ++k) {
-      bottom |= std::uint64_t{sv[k] - h > 0.0} << k;
-      top |= std::uint64_t{sv[n + k] - h > 0.0} << k;
-    }
     const std::uint64_t ring = (std::uint64_t{1} << n) - 1;
+    const std::uint64_t all = above_mask(sv, 2 * n, h);
+    const std::uint64_t bottom = all & ring, top = (all >> n) & ring;
     // Bit k set where vertex k and vertex k + 1 (mod n) differ: ring edge k crosses.
     const auto ring_cuts = [&](std::uint64_t above) {
       return (above ^ ((above >> 1) | (above << (n - 1)))) & ring;
