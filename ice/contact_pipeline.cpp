@@ -66,8 +66,12 @@ ContactPipeline::ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes
   }
   packed_shape_.resize(n);
   std::size_t packed_size = 0;
-  for (const core::ConvexPolyhedron& sh : shapes_)
-    packed_size += 3 * sh.num_vertices() + 4 * sh.num_faces() + 3 * sh.edge_directions().size();
+  for (const core::ConvexPolyhedron& sh : shapes_) {
+    const std::size_t m = static_cast<std::size_t>(std::max(sh.prism_sides(), 0));
+    packed_size += packs_as_prism(sh) ? 2 * m + 2 + 8 + 3 * m  // ring, z levels, faces
+                                      : 3 * sh.num_vertices() + 4 * sh.num_faces();
+    packed_size += 3 * sh.edge_directions().size();
+  }
   packed_.reserve(packed_size);
   for (std::size_t i = 0; i < n; ++i) {
     const core::ConvexPolyhedron& sh = shapes_[i];
@@ -162,39 +166,29 @@ void ContactPipeline::pose_packed(std::size_t i, const core::Pose& pose,
   out.num_vertices = ps.vertices;
   out.num_faces = ps.faces;
   out.num_edge_dirs = ps.edge_dirs;
+  const auto vertex = [&](int k, double x, double y, double z) {
+    const Vec3 g = r * Vec3(x, y, z) + t;
+    out.x[k] = g.x();
+    out.y[k] = g.y();
+    out.z[k] = g.z();
+  };
+  const auto face = [&](int f, double x, double y, double z, double offset) {
+    out.face_normal[f] = r * Vec3(x, y, z);
+    out.face_offset[f] = offset + out.face_normal[f].dot(t);  // n.(R v + t)
+  };
   if (const int m = ps.prism_sides; m > 0) {
     // The same vertex and normal values as the full layout's, so the same bits.
     const double zb = d[2 * m], zt = d[2 * m + 1];
     for (int k = 0; k < m; ++k, d += 2) {
-      const Vec3 gb = r * Vec3(d[0], d[1], zb) + t;
-      const Vec3 gt = r * Vec3(d[0], d[1], zt) + t;
-      out.x[k] = gb.x();
-      out.y[k] = gb.y();
-      out.z[k] = gb.z();
-      out.x[m + k] = gt.x();
-      out.y[m + k] = gt.y();
-      out.z[m + k] = gt.z();
+      vertex(k, d[0], d[1], zb);
+      vertex(m + k, d[0], d[1], zt);
     }
     d += 2;
-    for (int f = 0; f < 2; ++f, d += 4) {
-      out.face_normal[f] = r * Vec3(d[0], d[1], d[2]);
-      out.face_offset[f] = d[3] + out.face_normal[f].dot(t);
-    }
-    for (int f = 2; f < ps.faces; ++f, d += 3) {
-      out.face_normal[f] = r * Vec3(d[0], d[1], 0.0);
-      out.face_offset[f] = d[2] + out.face_normal[f].dot(t);
-    }
+    for (int f = 0; f < 2; ++f, d += 4) face(f, d[0], d[1], d[2], d[3]);
+    for (int f = 2; f < ps.faces; ++f, d += 3) face(f, d[0], d[1], 0.0, d[2]);
   } else {
-    for (int k = 0; k < ps.vertices; ++k, d += 3) {
-      const Vec3 g = r * Vec3(d[0], d[1], d[2]) + t;
-      out.x[k] = g.x();
-      out.y[k] = g.y();
-      out.z[k] = g.z();
-    }
-    for (int f = 0; f < ps.faces; ++f, d += 4) {
-      out.face_normal[f] = r * Vec3(d[0], d[1], d[2]);
-      out.face_offset[f] = d[3] + out.face_normal[f].dot(t);  // n.(R v + t)
-    }
+    for (int k = 0; k < ps.vertices; ++k, d += 3) vertex(k, d[0], d[1], d[2]);
+    for (int f = 0; f < ps.faces; ++f, d += 4) face(f, d[0], d[1], d[2], d[3]);
   }
   for (int e = 0; e < ps.edge_dirs; ++e, d += 3) out.edge_dir[e] = r * Vec3(d[0], d[1], d[2]);
   out.centre = r * shape.centre() + t;
