@@ -90,33 +90,48 @@ void require_available(NarrowphaseIsa isa) {
 }
 }  // namespace
 
+namespace {
+// The kernels of an instruction set known to be available (no check: this is per pair).
+CommonPlaneResult pair_kernels(NarrowphaseIsa isa, const PosedPolyhedron& a,
+                               const PosedPolyhedron& b, const Vec3* warm_normal,
+                               const CommonPlaneOptions& options) {
+#if ICESIM_NARROWPHASE_AVX
+  if (isa == NarrowphaseIsa::kAvx) return isa_avx::common_plane(a, b, warm_normal, options);
+#endif
+  return isa_baseline::common_plane(a, b, warm_normal, options);
+}
+CommonPlaneResult triangle_kernels(NarrowphaseIsa isa, const Vec3& t0, const Vec3& t1,
+                                   const Vec3& t2, int panel, const PosedPolyhedron& b) {
+#if ICESIM_NARROWPHASE_AVX
+  if (isa == NarrowphaseIsa::kAvx) return isa_avx::common_plane_triangle(t0, t1, t2, panel, b);
+#endif
+  return isa_baseline::common_plane_triangle(t0, t1, t2, panel, b);
+}
+}  // namespace
+
+// The default entry points take the choice made once by narrowphase_isa(); only the explicit
+// ones (tests) check availability.
 CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& b,
                                const Vec3* warm_normal, const CommonPlaneOptions& options) {
-  return common_plane(a, b, warm_normal, options, narrowphase_isa());
+  return pair_kernels(narrowphase_isa(), a, b, warm_normal, options);
 }
 
 CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& b,
                                const Vec3* warm_normal, const CommonPlaneOptions& options,
                                NarrowphaseIsa isa) {
   require_available(isa);
-#if ICESIM_NARROWPHASE_AVX
-  if (isa == NarrowphaseIsa::kAvx) return isa_avx::common_plane(a, b, warm_normal, options);
-#endif
-  return isa_baseline::common_plane(a, b, warm_normal, options);
+  return pair_kernels(isa, a, b, warm_normal, options);
 }
 
 CommonPlaneResult common_plane_triangle(const Vec3& t0, const Vec3& t1, const Vec3& t2, int panel,
                                         const PosedPolyhedron& b) {
-  return common_plane_triangle(t0, t1, t2, panel, b, narrowphase_isa());
+  return triangle_kernels(narrowphase_isa(), t0, t1, t2, panel, b);
 }
 
 CommonPlaneResult common_plane_triangle(const Vec3& t0, const Vec3& t1, const Vec3& t2, int panel,
                                         const PosedPolyhedron& b, NarrowphaseIsa isa) {
   require_available(isa);
-#if ICESIM_NARROWPHASE_AVX
-  if (isa == NarrowphaseIsa::kAvx) return isa_avx::common_plane_triangle(t0, t1, t2, panel, b);
-#endif
-  return isa_baseline::common_plane_triangle(t0, t1, t2, panel, b);
+  return triangle_kernels(isa, t0, t1, t2, panel, b);
 }
 
 }  // namespace icesim::ice
