@@ -80,6 +80,26 @@ void support_values(const PosedPolyhedron& p, const Vec3& n, double* s) {
 // vertices per vector register, the running extreme in registers (a scalar max after the values
 // was a chain of dependent compares). The extreme is one of the values whatever the order.
 using V2 = double __attribute__((vector_size(16)));  // GCC's and clang's vector extension
+// The widest lanes this copy has: four doubles with AVX, else two.
+#if ICESIM_KERNELS_AVX
+using Lanes = double __attribute__((vector_size(32)));
+#else
+using Lanes = V2;
+#endif
+constexpr int kLaneWidth = sizeof(Lanes) / sizeof(double);
+// Bit l set where lane l of a compare of Lanes is true (its sign bit: movmskpd).
+template <typename Mask>
+unsigned lane_bits(Mask m) {
+#if ICESIM_KERNELS_AVX
+  return static_cast<unsigned>(_mm256_movemask_pd((__m256d)m));
+#elif defined(__SSE2__)
+  return static_cast<unsigned>(_mm_movemask_pd((__m128d)m));
+#else
+  unsigned bits = 0;
+  for (int l = 0; l < kLaneWidth; ++l) bits |= unsigned{m[l] != 0} << l;
+  return bits;
+#endif
+}
 template <int Sign>
 double support_values_extreme(const PosedPolyhedron& p, const Vec3& n, double* s) {
   const V2 nx{n.x(), n.x()}, ny{n.y(), n.y()}, nz{n.z(), n.z()};
@@ -248,12 +268,11 @@ struct ContactFace {
   void pick(const PosedPolyhedron& p, const Vec3& n, double sign) {
     double best = -2.0;
     int f_best = -1;
-    for (int f = 0; f < p.num_faces; ++f) {
+    for (int f = 0; f < p.num_faces; ++f) {  // selects: which face wins is data
       const double c = sign * p.face_normal[f].dot(n);
-      if (c > best) {
-        best = c;
-        f_best = f;
-      }
+      const bool better = c > best;
+      f_best = better ? f : f_best;
+      best = better ? c : best;
     }
     weight = std::clamp((best - 0.8) / 0.1, 0.0, 1.0);
     if (weight > 0.0) {
@@ -396,12 +415,7 @@ struct CandidateBatch {
   // two lanes, or with AVX of four); an inner loop over the whole batch instead stored and
   // reloaded every accumulator at every vertex (5 % of the bench's step). The lanes past the count
   // hold a zero normal; their results are never read.
-#if ICESIM_KERNELS_AVX
-  using Lanes = double __attribute__((vector_size(32)));
-#else
-  using Lanes = V2;
-#endif
-  static constexpr int kWidth = sizeof(Lanes) / sizeof(double);
+  static constexpr int kWidth = kLaneWidth;
   static constexpr int kChunk = 2 * kWidth;  // candidates per chunk: two registers
   void support(const PosedPolyhedron& a, const PosedPolyhedron& b) {
     const int k = count;
@@ -449,13 +463,28 @@ struct CandidateBatch {
     support(s.a, s.b);
     const int k = count;
     count = 0;
+    // Search::take for each candidate in order, the best kept by selects (which candidate wins
+    // is data, and a branch on it was mispredicted): the same strict > as take, so the same one.
+    int best = -1;
+    double best_gap = s.best_gap;
+    bool separates = false;
     for (int c = 0; c < k; ++c) {
       const double g = kind[c] == kFaceA   ? min_b[c] - offset[c]
                        : kind[c] == kFaceB ? -offset[c] - max_a[c]
                                            : min_b[c] - max_a[c];
-      if (s.take(Vec3(nx[c], ny[c], nz[c]), g)) return true;
+      const bool better = g > best_gap;
+      best = better ? c : best;
+      best_gap = better ? g : best_gap;
+      if (g > 0.0) {  // separates: the search stops here (rare in contact: predictable)
+        separates = true;
+        break;
+      }
     }
-    return false;
+    if (best >= 0) {
+      s.best_gap = best_gap;
+      s.best_n = Vec3(nx[best], ny[best], nz[best]);
+    }
+    return separates;
   }
 };
 
@@ -479,6 +508,24 @@ int band_edges(const PosedPolyhedron& p, const Vec3& n0, double band, int* out) 
   return k;
 }
 
+// The same for B, written as structure of arrays (x, y, z) for the edge-pair lanes, padded with
+// zeros to the next lane; computed before the face candidates, so that these scalar stores have
+// reached the cache when the lanes load them (a vector load from several pending stores is not
+// forwarded and waits).
+int band_edges_soa(const PosedPolyhedron& p, const Vec3& n0, double band, double* ex, double* ey,
+                   double* ez) {
+  int k = 0;
+  for (int i = 0; i < p.num_edge_dirs; ++i) {
+    const Vec3& e = p.edge_dir[i];
+    ex[k] = e.x();
+    ey[k] = e.y();
+    ez[k] = e.z();
+    k += std::abs(e.dot(n0)) <= band ? 1 : 0;
+  }
+  for (int j = k; j < k + kLaneWidth - 1; ++j) ex[j] = ey[j] = ez[j] = 0.0;
+  return k;
+}
+
 }  // namespace
 
 CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& b,
@@ -499,9 +546,13 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
   const double cone = options.warm_cone_cos;
   // An edge direction e can enter a candidate e x e' within the cone only if |e . n0| <= sin.
   const double edge_band = std::sqrt(std::max(0.0, 1.0 - cone * cone));
-  std::array<int, core::kMaxPolyEdgeDirections> ea, eb;
-  int na = 0, nb = 0;
   if (warm) {
+    std::array<int, core::kMaxPolyEdgeDirections> ea;
+    const int na = band_edges(a, n0, edge_band, ea.data());
+    // B's band edges as structure of arrays, so that the cone test below runs a lane per edge
+    // pair (the padding lanes are dropped by the count).
+    alignas(32) std::array<double, core::kMaxPolyEdgeDirections + kLaneWidth> bx, by, bz;
+    const int nb = band_edges_soa(b, n0, edge_band, bx.data(), by.data(), bz.data());
     // A warm search evaluates every candidate of the cone unless one separates: batched.
     CandidateBatch batch;
     const auto add = [&](const Vec3& n, CandidateBatch::Kind k, double offset) {
@@ -520,43 +571,44 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
       const int f = std::countr_zero(m);
       if (add(-b.face_normal[f], CandidateBatch::kFaceB, b.face_offset[f])) return separated(s, r);
     }
-    na = band_edges(a, n0, edge_band, ea.data());
-    nb = band_edges(b, n0, edge_band, eb.data());
-    // B's band edges as structure of arrays, so the cone test over all of them vectorises.
-    std::array<double, core::kMaxPolyEdgeDirections> bx, by, bz;
-    for (int j = 0; j < nb; ++j) {
-      bx[j] = b.edge_dir[eb[j]].x();
-      by[j] = b.edge_dir[eb[j]].y();
-      bz[j] = b.edge_dir[eb[j]].z();
-    }
     const double cone2 = cone * cone;
     // Per pair (A's band edge i, B's band edge j): the cross product, its squared length and its
-    // component along n0, computed for every j without a branch, then taken for the pairs kept.
-    // The expressions are those of Eigen's cross(), squaredNorm() and dot(), in the same order,
-    // so the candidates are bit for bit those of testing each edge pair one at a time.
-    std::array<double, core::kMaxPolyEdgeDirections> cx, cy, cz, len2, along;
-    std::array<std::uint8_t, core::kMaxPolyEdgeDirections> keep;
+    // component along n0, computed in lanes over j without a branch, then taken for the pairs
+    // kept, in j order. The expressions are those of Eigen's cross(), squaredNorm() and dot(), in
+    // the same order, so the candidates are bit for bit those of testing each pair on its own.
+    const Lanes n0x = Lanes{} + n0.x(), n0y = Lanes{} + n0.y(), n0z = Lanes{} + n0.z();
+    const Lanes cone2v = Lanes{} + cone2, tiny = Lanes{} + 1e-12;
     for (int i = 0; i < na; ++i) {
       const Vec3& e = a.edge_dir[ea[i]];
-      const double ex = e.x(), ey = e.y(), ez = e.z();
-      for (int j = 0; j < nb; ++j) {
-        cx[j] = ey * bz[j] - ez * by[j];
-        cy[j] = ez * bx[j] - ex * bz[j];
-        cz[j] = ex * by[j] - ey * bx[j];
-        len2[j] = cx[j] * cx[j] + cy[j] * cy[j] + cz[j] * cz[j];
-        along[j] = cx[j] * n0.x() + cy[j] * n0.y() + cz[j] * n0.z();
-        // Parallel edges (covered by the face normals) and normals outside the cone drop out.
-        // A bitwise and of the two tests as integers: no branch.
-        const int not_parallel = !(len2[j] < 1e-12);
-        const int in_cone = !(along[j] * along[j] < cone2 * len2[j]);
-        keep[j] = static_cast<std::uint8_t>(not_parallel & in_cone);
-      }
-      for (int j = 0; j < nb; ++j) {
-        if (keep[j] == 0) continue;
-        Vec3 n(cx[j], cy[j], cz[j]);
-        if (along[j] < 0.0) n = -n;
-        n *= 1.0 / std::sqrt(len2[j]);  // one division instead of three
-        if (add(n, CandidateBatch::kGeneral, 0.0)) return separated(s, r);
+      const Lanes ex = Lanes{} + e.x(), ey = Lanes{} + e.y(), ez = Lanes{} + e.z();
+      for (int j0 = 0; j0 < nb; j0 += kLaneWidth) {
+        Lanes x, y, z;
+        std::memcpy(&x, &bx[j0], sizeof x);
+        std::memcpy(&y, &by[j0], sizeof y);
+        std::memcpy(&z, &bz[j0], sizeof z);
+        const Lanes qx = ey * z - ez * y, qy = ez * x - ex * z, qz = ex * y - ey * x;
+        const Lanes q2 = qx * qx + qy * qy + qz * qz;
+        const Lanes qa = qx * n0x + qy * n0y + qz * n0z;
+        // Parallel edges (covered by the face normals) and normals outside the cone drop out:
+        // kept where neither test holds (as !(a < b), true for NaN like the scalar test). The
+        // padding lanes past nb are dropped by the count.
+        const unsigned drop = lane_bits((q2 < tiny) | (qa * qa < cone2v * q2));
+        unsigned keep = ~drop & ((1u << std::min(kLaneWidth, nb - j0)) - 1);
+        if (keep == 0) continue;
+        alignas(32) std::array<double, kLaneWidth> cx, cy, cz, len2, along;
+        std::memcpy(cx.data(), &qx, sizeof qx);
+        std::memcpy(cy.data(), &qy, sizeof qy);
+        std::memcpy(cz.data(), &qz, sizeof qz);
+        std::memcpy(len2.data(), &q2, sizeof q2);
+        std::memcpy(along.data(), &qa, sizeof qa);
+        for (; keep != 0; keep &= keep - 1) {
+          const int l = std::countr_zero(keep);
+          // Oriented along n0 (a select, not a branch: the sign is data), one division instead
+          // of three; (-c) inv and c (-inv) are the same bits.
+          const double inv = 1.0 / std::sqrt(len2[l]);
+          const Vec3 n = Vec3(cx[l], cy[l], cz[l]) * (along[l] < 0.0 ? -inv : inv);
+          if (add(n, CandidateBatch::kGeneral, 0.0)) return separated(s, r);
+        }
       }
     }
     if (batch.flush(s)) return separated(s, r);
