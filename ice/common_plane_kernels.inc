@@ -469,9 +469,11 @@ struct CandidateBatch {
     double best_gap = s.best_gap;
     bool separates = false;
     for (int c = 0; c < k; ++c) {
-      const double g = kind[c] == kFaceA   ? min_b[c] - offset[c]
-                       : kind[c] == kFaceB ? -offset[c] - max_a[c]
-                                           : min_b[c] - max_a[c];
+      // A face of A: min_b - offset; a face of B: -offset - max_a; else min_b - max_a (selects:
+      // the kinds' pattern varies from pair to pair).
+      const double lhs = kind[c] == kFaceB ? -offset[c] : min_b[c];
+      const double rhs = kind[c] == kFaceA ? offset[c] : max_a[c];
+      const double g = lhs - rhs;
       const bool better = g > best_gap;
       best = better ? c : best;
       best_gap = better ? g : best_gap;
@@ -603,10 +605,10 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
         std::memcpy(along.data(), &qa, sizeof qa);
         for (; keep != 0; keep &= keep - 1) {
           const int l = std::countr_zero(keep);
-          // Oriented along n0 (a select, not a branch: the sign is data), one division instead
-          // of three; (-c) inv and c (-inv) are the same bits.
-          const double inv = 1.0 / std::sqrt(len2[l]);
-          const Vec3 n = Vec3(cx[l], cy[l], cz[l]) * (along[l] < 0.0 ? -inv : inv);
+          // Oriented along n0 by the sign bit of along (no branch: the sign is data; a kept pair
+          // has along != 0, so this is along < 0), one division instead of three; (-c) inv and
+          // c (-inv) are the same bits.
+          const Vec3 n = Vec3(cx[l], cy[l], cz[l]) * std::copysign(1.0 / std::sqrt(len2[l]), along[l]);
           if (add(n, CandidateBatch::kGeneral, 0.0)) return separated(s, r);
         }
       }
