@@ -605,10 +605,14 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
         std::memcpy(along.data(), &qa, sizeof qa);
         for (; keep != 0; keep &= keep - 1) {
           const int l = std::countr_zero(keep);
-          // Oriented along n0 by the sign bit of along (no branch: the sign is data; a kept pair
-          // has along != 0, so this is along < 0), one division instead of three; (-c) inv and
+          // Oriented along n0: the scale's sign bit flipped where along < 0 (false for -0 and
+          // NaN, as the scalar test), not a branch or a select, which GCC compiles as a branch:
+          // the sign is data, about half each way. One division instead of three; (-c) inv and
           // c (-inv) are the same bits.
-          const Vec3 n = Vec3(cx[l], cy[l], cz[l]) * std::copysign(1.0 / std::sqrt(len2[l]), along[l]);
+          const double inv = 1.0 / std::sqrt(len2[l]);
+          const double scale = std::bit_cast<double>(std::bit_cast<std::uint64_t>(inv) ^
+                                                     (std::uint64_t{along[l] < 0.0} << 63));
+          const Vec3 n = Vec3(cx[l], cy[l], cz[l]) * scale;
           if (add(n, CandidateBatch::kGeneral, 0.0)) return separated(s, r);
         }
       }
