@@ -499,13 +499,16 @@ std::uint64_t cone_mask(const PosedPolyhedron& p, const Vec3& n0, double sign, d
   return m;
 }
 
-// The edge directions that can enter an edge-pair normal in the cone (|e . n0| <= band), in index
-// order into out; returns their count. Branch-free: every index is written, the count decides.
+// Whether edge direction e can enter an edge-pair normal in the cone: |e . n0| <= band.
+bool in_band(const Vec3& e, const Vec3& n0, double band) { return std::abs(e.dot(n0)) <= band; }
+
+// The band edges' indices in index order into out; returns their count. Branch-free: every index
+// is written, the count decides.
 int band_edges(const PosedPolyhedron& p, const Vec3& n0, double band, int* out) {
   int k = 0;
   for (int i = 0; i < p.num_edge_dirs; ++i) {
     out[k] = i;
-    k += std::abs(p.edge_dir[i].dot(n0)) <= band ? 1 : 0;
+    k += in_band(p.edge_dir[i], n0, band) ? 1 : 0;
   }
   return k;
 }
@@ -522,7 +525,7 @@ int band_edges_soa(const PosedPolyhedron& p, const Vec3& n0, double band, double
     ex[k] = e.x();
     ey[k] = e.y();
     ez[k] = e.z();
-    k += std::abs(e.dot(n0)) <= band ? 1 : 0;
+    k += in_band(e, n0, band) ? 1 : 0;
   }
   for (int j = k; j < k + kLaneWidth - 1; ++j) ex[j] = ey[j] = ez[j] = 0.0;
   return k;
