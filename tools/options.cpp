@@ -69,6 +69,12 @@ double Options::required_number(const std::string& name) const {
 long Options::integer(const std::string& name, long fallback) const {
   const double v = number(name, static_cast<double>(fallback));
   if (v != std::floor(v)) throw UsageError{name + ": expected a whole number"};
+  // A double outside long's range has no long value: casting it would be undefined behaviour,
+  // so it is refused here rather than turning into some other number. -2^63 and 2^63 are exact.
+  constexpr double kLimit = 9223372036854775808.0;  // 2^63
+  if (!(v >= -kLimit && v < kLimit))
+    throw UsageError{name + ": expected a whole number of magnitude below 2^63, got '" +
+                     value(name, "") + "'"};
   return static_cast<long>(v);
 }
 

@@ -51,7 +51,7 @@ TEST(CliBenchContact, ReportsTheSettlingAndAPackStillSettling) {
 
 TEST(CliBenchContact, BadSettleExitsTwoNamingTheOption) {
   const auto dir = testing::scratch_dir("bench-contact-bad");
-  for (const std::string bad : {"-1", "ten", "2.5"}) {
+  for (const std::string bad : {"-1", "ten", "2.5", "1e30"}) {
     const testing::CliResult b = testing::run_icesim(
         "bench contact --floes 20 --concentration 0.7 --steps 5 --settle " + bad, dir);
     EXPECT_EQ(b.status, 2) << bad;
