@@ -232,6 +232,7 @@ void ConvexPolyhedron::transform_into(const Pose& pose, PosedPolyhedron& out) co
   out.centre = r * centre_ + t;
   out.radius_m = radius_m_;
   out.ring_vertices = prism_sides_ > 0 ? prism_sides_ : out.num_vertices;
+  out.prism_sides = prism_sides_;
   out.extrude =
       prism_sides_ > 0 ? Vec3(r.col(2) * (prism_z_top_m_ - prism_z_bottom_m_)) : Vec3::Zero();
 }

@@ -83,6 +83,9 @@ struct PosedPolyhedron {
   // (R (0, 0, z_top - z_bottom)), so a support value over all vertices is the bottom ring's plus
   // max(0, n . extrude): half the work. Equal to the all-vertex loop up to round-off.
   int ring_vertices = 0;  // bottom-ring vertices searched by max_dot/min_dot (all if not a prism)
+  // shape->prism_sides(), copied so that the kernels need not read the shape (memory traffic at
+  // N = 100 000 floes).
+  int prism_sides = 0;
   Vec3 extrude = Vec3::Zero();
 
   Vec3 vertex(int i) const { return Vec3(x[i], y[i], z[i]); }

@@ -157,7 +157,7 @@ int plane_section(const PosedPolyhedron& p, const double* sv, double h, const Ve
     const double z = p.z[e0] + t * (p.z[e1] - p.z[e0]);
     pts[m++] = P2{u.x() * x + u.y() * y + u.z() * z, w.x() * x + w.y() * y + w.z() * z};
   };
-  if (const int n = p.shape->prism_sides(); n > 0) {
+  if (const int n = p.prism_sides; n > 0) {
     // A prism's edges by index (bottom ring k, top ring n + k). Which ring vertices lie above the
     // plane, as bit masks: an edge crosses where its two ends differ, so only the few crossing
     // edges are visited (a branch per edge mispredicted often). n <= 32 (kMaxPolyVertices / 2).

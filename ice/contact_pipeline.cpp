@@ -68,7 +68,8 @@ ContactPipeline::ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes
   std::size_t packed_size = 0;
   for (const core::ConvexPolyhedron& sh : shapes_) {
     const std::size_t m = static_cast<std::size_t>(std::max(sh.prism_sides(), 0));
-    packed_size += packs_as_prism(sh) ? 2 * m + 2 + 8 + 3 * m  // ring, z levels, faces
+    packed_size += kPackedHead;
+    packed_size += packs_as_prism(sh) ? 2 * m + 8 + 3 * m  // ring, faces
                                       : 3 * sh.num_vertices() + 4 * sh.num_faces();
     packed_size += 3 * sh.edge_directions().size();
   }
@@ -80,13 +81,16 @@ ContactPipeline::ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes
     ps.vertices = sh.num_vertices();
     ps.faces = sh.num_faces();
     ps.edge_dirs = static_cast<int>(sh.edge_directions().size());
+    ps.shape_prism_sides = sh.prism_sides();
+    packed_.insert(packed_.end(),
+                   {sh.centre().x(), sh.centre().y(), sh.centre().z(), sh.bounding_radius_m(),
+                    sh.prism_z_bottom_m(), sh.prism_z_top_m()});
     const auto put = [&](const Vec3& v) { packed_.insert(packed_.end(), {v.x(), v.y(), v.z()}); };
     if (packs_as_prism(sh)) {
       const int m = sh.prism_sides();
       ps.prism_sides = m;
       for (int k = 0; k < m; ++k)
         packed_.insert(packed_.end(), {sh.vertices()[k].x(), sh.vertices()[k].y()});
-      packed_.insert(packed_.end(), {sh.prism_z_bottom_m(), sh.prism_z_top_m()});
       for (int f = 0; f < 2; ++f) {  // bottom and top: (0, 0, -1) is stored with its -0s
         put(sh.face_normals()[f]);
         packed_.push_back(sh.face_offsets()[f]);
@@ -157,12 +161,16 @@ bool ContactPipeline::packs_as_prism(const core::ConvexPolyhedron& shape) {
 void ContactPipeline::pose_packed(std::size_t i, const core::Pose& pose,
                                   core::PosedPolyhedron& out) const {
   // Mirrors core::ConvexPolyhedron::transform_into expression for expression (bit-identical).
-  const core::ConvexPolyhedron& shape = shapes_[i];
+  // The shape object itself is not read (only its address kept, for a general polyhedron's
+  // edges): its scalars are the packed record's head.
   const PackedShape& ps = packed_shape_[i];
   const double* d = packed_.data() + ps.offset;
+  const Vec3 centre(d[0], d[1], d[2]);
+  const double radius = d[3], z_bottom = d[4], z_top = d[5];
+  d += kPackedHead;
   const core::Mat3 r = pose.orientation.toRotationMatrix();
   const Vec3& t = pose.position;
-  out.shape = &shape;
+  out.shape = &shapes_[i];
   out.num_vertices = ps.vertices;
   out.num_faces = ps.faces;
   out.num_edge_dirs = ps.edge_dirs;
@@ -178,12 +186,10 @@ void ContactPipeline::pose_packed(std::size_t i, const core::Pose& pose,
   };
   if (const int m = ps.prism_sides; m > 0) {
     // The same vertex and normal values as the full layout's, so the same bits.
-    const double zb = d[2 * m], zt = d[2 * m + 1];
     for (int k = 0; k < m; ++k, d += 2) {
-      vertex(k, d[0], d[1], zb);
-      vertex(m + k, d[0], d[1], zt);
+      vertex(k, d[0], d[1], z_bottom);
+      vertex(m + k, d[0], d[1], z_top);
     }
-    d += 2;
     for (int f = 0; f < 2; ++f, d += 4) face(f, d[0], d[1], d[2], d[3]);
     for (int f = 2; f < ps.faces; ++f, d += 3) face(f, d[0], d[1], 0.0, d[2]);
   } else {
@@ -191,12 +197,12 @@ void ContactPipeline::pose_packed(std::size_t i, const core::Pose& pose,
     for (int f = 0; f < ps.faces; ++f, d += 4) face(f, d[0], d[1], d[2], d[3]);
   }
   for (int e = 0; e < ps.edge_dirs; ++e, d += 3) out.edge_dir[e] = r * Vec3(d[0], d[1], d[2]);
-  out.centre = r * shape.centre() + t;
-  out.radius_m = shape.bounding_radius_m();
-  const int sides = shape.prism_sides();
+  out.centre = r * centre + t;
+  out.radius_m = radius;
+  const int sides = ps.shape_prism_sides;
   out.ring_vertices = sides > 0 ? sides : out.num_vertices;
-  out.extrude = sides > 0 ? Vec3(r.col(2) * (shape.prism_z_top_m() - shape.prism_z_bottom_m()))
-                          : Vec3::Zero();
+  out.prism_sides = sides;
+  out.extrude = sides > 0 ? Vec3(r.col(2) * (z_top - z_bottom)) : Vec3::Zero();
 }
 
 void ContactPipeline::pose_floe(const FloeSoA& floes, std::size_t i,
@@ -262,15 +268,16 @@ double ContactPipeline::gap_along(std::size_t i, std::size_t j, const Vec3& n) c
     const core::Pose& pose = kinematics_[k].pose;  // normalised, as the posing uses it
     const core::Quat& q = pose.orientation;
     const Vec3 db = q.conjugate() * d;
-    const core::ConvexPolyhedron& shape = shapes_[k];
-    const double* v = packed_.data() + packed_shape_[k].offset;
+    const PackedShape& ps = packed_shape_[k];
+    const double* head = packed_.data() + ps.offset;
+    const double* v = head + kPackedHead;
     double m = -1e300;
-    if (const int ring = shape.prism_sides(); ring > 0) {
+    if (const int ring = ps.shape_prism_sides; ring > 0) {
       // A prism: the bottom ring's horizontal support plus the better of the two z levels. The
       // ring is (x, y) pairs in the compact layout, (x, y, z) triples in the full one.
-      const int stride = packed_shape_[k].prism_sides > 0 ? 2 : 3;
+      const int stride = ps.prism_sides > 0 ? 2 : 3;
       for (int i = 0; i < ring; ++i, v += stride) m = std::max(m, v[0] * db.x() + v[1] * db.y());
-      m += std::max(shape.prism_z_bottom_m() * db.z(), shape.prism_z_top_m() * db.z());
+      m += std::max(head[4] * db.z(), head[5] * db.z());
     } else {
       for (int i = 0; i < packed_shape_[k].vertices; ++i, v += 3)
         m = std::max(m, Vec3(v[0], v[1], v[2]).dot(db));

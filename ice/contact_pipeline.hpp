@@ -168,12 +168,17 @@ class ContactPipeline {
   // offsets, edge directions), packed floe after floe in one array in floe order: the floes are
   // neighbours in memory as they are in the pair list, instead of seven heap blocks per shape.
   // A prism (from_prism's layout, checked bit for bit) is packed without what it repeats: its ring
-  // as (x, y) pairs and the two z levels, its side normals as (x, y, offset) with z = +0: about a
-  // third less to read per posing, which is memory traffic at N = 100 000.
+  // as (x, y) pairs (the z levels are in the head), its side normals as (x, y, offset) with z = +0:
+  // about a third less to read per posing, which is memory traffic at N = 100 000. Every record
+  // starts with the shape's scalars (centre x, y, z, bounding radius, prism z bottom and top), so
+  // that posing and the separating-axis test never read the ConvexPolyhedron object itself: one
+  // cache line fewer per floe and step at N = 100 000.
+  static constexpr std::size_t kPackedHead = 6;
   struct PackedShape {
     std::size_t offset = 0;  // into packed_
     int vertices = 0, faces = 0, edge_dirs = 0;
-    int prism_sides = 0;  // > 0: the compact prism layout
+    int prism_sides = 0;        // > 0: the compact prism layout
+    int shape_prism_sides = 0;  // the shape's prism_sides() (either layout)
   };
   // shapes_[i].transform_into(pose, out) from the packed copy: the same arithmetic, the same bits.
   void pose_packed(std::size_t i, const core::Pose& pose, core::PosedPolyhedron& out) const;

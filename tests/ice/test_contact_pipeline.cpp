@@ -117,6 +117,7 @@ TEST(ContactPipeline, PackedPosingIsBitIdenticalToTransformInto) {
     ASSERT_EQ(a.num_faces, b.num_faces);
     ASSERT_EQ(a.num_edge_dirs, b.num_edge_dirs);
     ASSERT_EQ(a.ring_vertices, b.ring_vertices);
+    ASSERT_EQ(a.prism_sides, b.prism_sides);
     for (int k = 0; k < a.num_vertices; ++k) {
       ASSERT_EQ(a.x[k], b.x[k]);
       ASSERT_EQ(a.y[k], b.y[k]);
