@@ -29,6 +29,12 @@ constexpr std::size_t kMinParallelItems = 256;
 // closer than that and the cache cannot change a result.
 constexpr double kAxisMargin = 1e-9;
 
+// The pair loop prefetches the partner floe of the pair this many places ahead (a few hundred ns
+// of work per pair: enough to hide a memory access; 4 to 24 measured the same), this many cache
+// lines of its packed record.
+constexpr std::size_t kPrefetchPairs = 8;
+constexpr int kPrefetchLines = 10;
+
 }  // namespace
 
 ContactPipeline::ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes,
@@ -322,6 +328,24 @@ void ContactPipeline::narrow_range(double dt_s, std::size_t begin, std::size_t e
                                              pairs_[begin], hist_before)
                           : floe_history_.end();
   for (std::size_t k = begin; k < end; ++k) {
+    // Software prefetch of the partner floe j of the pair kPrefetchPairs ahead: its packed record
+    // and its kinematics record. The partners are scattered (neighbours in the next rows of the
+    // Morton order), not a stream the hardware prefetcher follows, and at N = 100 000 their data
+    // comes from memory: 7 % of the step there, nothing at N = 1000. Written here, not as a
+    // function: GCC finds such a function pure (prefetches are not side effects) and drops the
+    // call. A fixed number of lines from the record's start, not a loop to its end, whose exit
+    // (record size and alignment) would be mispredicted; ten lines hold a heptagonal prism's
+    // record (8 to 12 measured the same at N = 98 599, 6 slower).
+    if (k + kPrefetchPairs < end) {
+      const std::uint32_t j = pairs_[k + kPrefetchPairs].j;
+      const auto* rec = reinterpret_cast<const char*>(packed_.data() + packed_shape_[j].offset);
+      for (int l = 0; l < kPrefetchLines; ++l) __builtin_prefetch(rec + 64 * l);
+      const auto* kin = reinterpret_cast<const char*>(&kinematics_[j]);
+      __builtin_prefetch(kin);  // the pose lies in these two lines
+      __builtin_prefetch(kin + 64);
+    }
+    if (k + 2 * kPrefetchPairs < end)  // the record's address, read by the prefetch above
+      __builtin_prefetch(&packed_shape_[pairs_[k + 2 * kPrefetchPairs].j]);
     const CandidatePair& p = pairs_[k];
     SeparatingAxis& next = axes_next_[k];
     next = SeparatingAxis{p.i, p.j, false, Vec3::Zero()};
