@@ -34,6 +34,8 @@ constexpr double kAxisMargin = 1e-9;
 // lines of its packed record.
 constexpr std::size_t kPrefetchPairs = 8;
 constexpr int kPrefetchLines = 10;
+// Prefetch only when the packed records exceed this (bytes): smaller fields stay in cache.
+constexpr std::size_t kPrefetchAboveBytes = std::size_t{4} << 20;
 
 }  // namespace
 
@@ -113,6 +115,7 @@ ContactPipeline::ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes
     }
     for (const Vec3& e : sh.edge_directions()) put(e);
   }
+  prefetch_partners_ = sizeof(double) * packed_.size() > kPrefetchAboveBytes;
   sx_.resize(n);
   sy_.resize(n);
   sz_.resize(n);
@@ -335,16 +338,19 @@ void ContactPipeline::narrow_range(double dt_s, std::size_t begin, std::size_t e
     // function: GCC finds such a function pure (prefetches are not side effects) and drops the
     // call. A fixed number of lines from the record's start, not a loop to its end, whose exit
     // (record size and alignment) would be mispredicted; ten lines hold a heptagonal prism's
-    // record (8 to 12 measured the same at N = 98 599, 6 slower).
-    if (k + kPrefetchPairs < end) {
+    // record (8 to 12 measured the same at N = 98 599, 6 slower). Only for fields whose records
+    // do not fit in cache (prefetch_partners_): at N = 1000 the instructions cost 1 %.
+    if (prefetch_partners_ && k + kPrefetchPairs < end) {
       const std::uint32_t j = pairs_[k + kPrefetchPairs].j;
       const auto* rec = reinterpret_cast<const char*>(packed_.data() + packed_shape_[j].offset);
       for (int l = 0; l < kPrefetchLines; ++l) __builtin_prefetch(rec + 64 * l);
       const auto* kin = reinterpret_cast<const char*>(&kinematics_[j]);
       __builtin_prefetch(kin);  // the pose lies in these two lines
       __builtin_prefetch(kin + 64);
+      __builtin_prefetch(&mass_kg_[j]);
+      __builtin_prefetch(&radius_m_[j]);
     }
-    if (k + 2 * kPrefetchPairs < end)  // the record's address, read by the prefetch above
+    if (prefetch_partners_ && k + 2 * kPrefetchPairs < end)  // the record's address, read above
       __builtin_prefetch(&packed_shape_[pairs_[k + 2 * kPrefetchPairs].j]);
     const CandidatePair& p = pairs_[k];
     SeparatingAxis& next = axes_next_[k];

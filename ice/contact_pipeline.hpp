@@ -215,6 +215,7 @@ class ContactPipeline {
   core::HugePageVector<double> radius_m_;  // bounding radius about the centre of mass
   core::HugePageVector<PackedShape> packed_shape_;
   core::HugePageVector<double> packed_;
+  bool prefetch_partners_ = false;  // the pair loop prefetches partners (records beyond cache)
   ContactSettings settings_;
   std::vector<HullContactModel> hulls_;
   ContactHistory history_;                                                  // hull pairs
