@@ -115,6 +115,9 @@ class ContactPipeline {
   // Committed pairs: floe-floe pairs (kept in (i, j) order beside the pair list) plus hull panels
   // (hash table).
   std::size_t history_size() const { return floe_history_.size() + history_.size(); }
+  // Whether the pair loop prefetches each pair's partner floe (fields whose packed shape records
+  // exceed a few MiB; tests).
+  bool prefetches_partners() const { return prefetch_partners_; }
   const ContactHistory& hull_history() const { return history_; }
 
   // Largest stable explicit step (s) from the stiffest law and the lightest floe (against an equal

@@ -89,6 +89,32 @@ TEST(ContactPipeline, ResultsDoNotDependOnTheThreadCount) {
   EXPECT_EQ(p1.history_size(), p3.history_size());
 }
 
+// A field large enough that the pair loop prefetches partners (some 8 000 prisms and up): the
+// prefetch runs up to eight pairs ahead of each thread's range end, and the results are still
+// those of any other split of the pairs (run under ASan in CI, so the lookahead stays in bounds).
+TEST(ContactPipeline, LargeFieldPrefetchesPartnersAndKeepsItsResults) {
+  const Field f = random_field(110, 5);  // 12 100 floes
+  ice::ContactPipeline p1(f.shapes, f.mass, f.inertia, default_settings(), 1);
+  ice::ContactPipeline p2(f.shapes, f.mass, f.inertia, default_settings(), 2);
+  ASSERT_TRUE(p1.prefetches_partners());
+  ice::ContactPipeline small(random_field(4, 5).shapes, std::vector<double>(16, 1000.0),
+                             std::vector<core::Mat3>(16, core::Mat3::Identity() * 1000.0),
+                             default_settings(), 1);
+  EXPECT_FALSE(small.prefetches_partners());
+  ice::ContactOutput o1, o2;
+  for (int step = 0; step < 2; ++step) {
+    p1.commit(f.soa(), {}, {}, 1e-3, &o1);
+    p2.commit(f.soa(), {}, {}, 1e-3, &o2);
+  }
+  ASSERT_GT(o1.floe_floe_contacts, 5000u);
+  EXPECT_EQ(o1.floe_floe_contacts, o2.floe_floe_contacts);
+  for (std::size_t i = 0; i < f.x.size(); ++i) {  // bit for bit
+    ASSERT_EQ(o1.fx[i], o2.fx[i]) << i;
+    ASSERT_EQ(o1.fy[i], o2.fy[i]) << i;
+    ASSERT_EQ(o1.tz[i], o2.tz[i]) << i;
+  }
+}
+
 // The pipeline poses floes from its packed copy of the shapes: it must give the very bits that
 // ConvexPolyhedron::transform_into gives (results may not depend on where the data lives).
 TEST(ContactPipeline, PackedPosingIsBitIdenticalToTransformInto) {
