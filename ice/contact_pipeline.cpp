@@ -81,7 +81,7 @@ ContactPipeline::ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes
                                       : 3 * sh.num_vertices() + 4 * sh.num_faces();
     packed_size += 3 * sh.edge_directions().size();
   }
-  packed_.reserve(packed_size);
+  packed_.reserve(packed_size + kPrefetchLines * 64 / sizeof(double));
   for (std::size_t i = 0; i < n; ++i) {
     const core::ConvexPolyhedron& sh = shapes_[i];
     PackedShape& ps = packed_shape_[i];
@@ -116,6 +116,9 @@ ContactPipeline::ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes
     for (const Vec3& e : sh.edge_directions()) put(e);
   }
   prefetch_partners_ = sizeof(double) * packed_.size() > kPrefetchAboveBytes;
+  // Padding, so that the prefetch's fixed line count from the last records' starts stays inside
+  // the array.
+  packed_.resize(packed_.size() + kPrefetchLines * 64 / sizeof(double), 0.0);
   sx_.resize(n);
   sy_.resize(n);
   sz_.resize(n);
