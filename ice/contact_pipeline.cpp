@@ -90,6 +90,7 @@ ContactPipeline::ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes
     ps.faces = sh.num_faces();
     ps.edge_dirs = static_cast<int>(sh.edge_directions().size());
     ps.shape_prism_sides = sh.prism_sides();
+    // The head, in PackedHead order.
     packed_.insert(packed_.end(),
                    {sh.centre().x(), sh.centre().y(), sh.centre().z(), sh.bounding_radius_m(),
                     sh.prism_z_bottom_m(), sh.prism_z_top_m()});
@@ -177,8 +178,8 @@ void ContactPipeline::pose_packed(std::size_t i, const core::Pose& pose,
   // edges): its scalars are the packed record's head.
   const PackedShape& ps = packed_shape_[i];
   const double* d = packed_.data() + ps.offset;
-  const Vec3 centre(d[0], d[1], d[2]);
-  const double radius = d[3], z_bottom = d[4], z_top = d[5];
+  const Vec3 centre(d[kHeadCentre], d[kHeadCentre + 1], d[kHeadCentre + 2]);
+  const double radius = d[kHeadRadius], z_bottom = d[kHeadZBottom], z_top = d[kHeadZTop];
   d += kPackedHead;
   const core::Mat3 r = pose.orientation.toRotationMatrix();
   const Vec3& t = pose.position;
@@ -289,7 +290,7 @@ double ContactPipeline::gap_along(std::size_t i, std::size_t j, const Vec3& n) c
       // ring is (x, y) pairs in the compact layout, (x, y, z) triples in the full one.
       const int stride = ps.prism_sides > 0 ? 2 : 3;
       for (int i = 0; i < ring; ++i, v += stride) m = std::max(m, v[0] * db.x() + v[1] * db.y());
-      m += std::max(head[4] * db.z(), head[5] * db.z());
+      m += std::max(head[kHeadZBottom] * db.z(), head[kHeadZTop] * db.z());
     } else {
       for (int i = 0; i < packed_shape_[k].vertices; ++i, v += 3)
         m = std::max(m, Vec3(v[0], v[1], v[2]).dot(db));

@@ -176,7 +176,8 @@ class ContactPipeline {
   // starts with the shape's scalars (centre x, y, z, bounding radius, prism z bottom and top), so
   // that posing and the separating-axis test never read the ConvexPolyhedron object itself: one
   // cache line fewer per floe and step at N = 100 000.
-  static constexpr std::size_t kPackedHead = 6;
+  enum PackedHead : std::size_t { kHeadCentre = 0, kHeadRadius = 3, kHeadZBottom, kHeadZTop };
+  static constexpr std::size_t kPackedHead = kHeadZTop + 1;
   struct PackedShape {
     std::size_t offset = 0;  // into packed_
     int vertices = 0, faces = 0, edge_dirs = 0;
