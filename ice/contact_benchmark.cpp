@@ -47,6 +47,8 @@ std::string ContactBenchmarkResult::report() const {
   o << "candidate pairs per floe-step: " << mean_candidate_pairs / nf
     << ", contacts per floe-step: " << mean_contacts / nf << " (per step: " << mean_candidate_pairs
     << " candidates, " << mean_contacts << " contacts)\n";
+  o << "candidate pairs kept apart by the motion bound alone, per floe-step: "
+    << mean_pairs_apart_by_bound / nf << "\n";
   // Cost per contact, to compare fields whose packs close to different contact densities.
   if (mean_contacts > 0.0)
     o << "ns per contact (whole step, per core): "
@@ -275,6 +277,8 @@ ContactBenchmarkResult run_contact_benchmark(std::size_t n_floes, double concent
                                                tm.hull_s + tm.reduce_s));
   r.integration_s = integration_s;
   r.mean_candidate_pairs = static_cast<double>(tm.candidate_pairs) / static_cast<double>(steps);
+  r.mean_pairs_apart_by_bound =
+      static_cast<double>(tm.pairs_apart_by_bound) / static_cast<double>(steps);
   std::size_t contacts = 0;
   for (const std::size_t c : contacts_per_step) contacts += c;
   r.mean_contacts = static_cast<double>(contacts) / static_cast<double>(steps);

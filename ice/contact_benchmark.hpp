@@ -25,11 +25,12 @@ struct ContactBenchmarkResult {
   // Split of wall time (s): pipeline phases and the integrator.
   double pose_s = 0.0, broadphase_s = 0.0, narrowphase_s = 0.0, hull_s = 0.0, reduce_s = 0.0,
          commit_s = 0.0, integration_s = 0.0;
-  double mean_candidate_pairs = 0.0;  // per step
-  double mean_contacts = 0.0;         // floe-floe contacts per step
-  double max_heave_m = 0.0;           // largest |z - z_eq| at the end (sanity)
-  std::size_t settle_steps = 0;       // untimed steps before the timed ones
-  std::string narrowphase_isa;        // the common-plane kernels this CPU runs (baseline, avx)
+  double mean_candidate_pairs = 0.0;       // per step
+  double mean_pairs_apart_by_bound = 0.0;  // per step: candidates kept apart by the motion bound
+  double mean_contacts = 0.0;              // floe-floe contacts per step
+  double max_heave_m = 0.0;                // largest |z - z_eq| at the end (sanity)
+  std::size_t settle_steps = 0;            // untimed steps before the timed ones
+  std::string narrowphase_isa;             // the common-plane kernels this CPU runs (baseline, avx)
   // Contacts per floe-step over the first and the last tenth of the timed steps: the pack settles
   // for thousands of steps (docs/contact.md, "The fifth round"), and a figure taken while it
   // still settles is not that of the settled pack.

@@ -9,6 +9,7 @@
 
 #include "core/errors.hpp"
 #include "ice/contact_kinematics.hpp"
+#include "ice/support_motion_bound.hpp"
 
 namespace icesim::ice {
 
@@ -28,6 +29,11 @@ constexpr std::size_t kMinParallelItems = 256;
 // of the support values (1e-12 m at 1e4 m coordinates), so the full test decides every pair
 // closer than that and the cache cannot change a result.
 constexpr double kAxisMargin = 1e-9;
+// A pair whose gap along its cached axis, less the most its floes can have moved since that gap
+// was computed, still exceeds this (m) is not tested again: the test would find a gap above
+// kAxisMargin. The excess over the margin covers the round-off of the gaps and of the motion
+// bounds (about ten ulps of the coordinates: 2e-10 m at 100 km) many times over.
+constexpr double kSkipAbove = kAxisMargin + 1e-6;
 
 // The pair loop prefetches the partner floe of the pair this many places ahead (a few hundred ns
 // of work per pair: enough to hide a memory access; 4 to 24 measured the same), this many cache
@@ -125,6 +131,7 @@ ContactPipeline::ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes
   sz_.resize(n);
   sr_.resize(n);
   kinematics_.resize(n);
+  motion_m_.resize(n);
   workers_.resize(static_cast<std::size_t>(threads_));
   for (int t = 1; t < threads_; ++t)
     pool_.emplace_back([this, t] { worker_loop(static_cast<std::size_t>(t)); });
@@ -360,11 +367,25 @@ void ContactPipeline::narrow_range(double dt_s, std::size_t begin, std::size_t e
     SeparatingAxis& next = axes_next_[k];
     next = SeparatingAxis{p.i, p.j, false, Vec3::Zero()};
     while (prev != axes_prev_.end() && before(*prev, p)) ++prev;
-    if (prev != axes_prev_.end() && prev->i == p.i && prev->j == p.j && prev->separated &&
-        gap_along(p.i, p.j, prev->axis) > kAxisMargin) {
-      next.separated = true;  // still apart along last run's axis
-      next.axis = prev->axis;
-      continue;
+    if (prev != axes_prev_.end() && prev->i == p.i && prev->j == p.j && prev->separated) {
+      // Still apart along last run's axis: proven by the bound when the floes cannot have closed
+      // the gap since it was computed (no floe data read), else by the test itself. Either way
+      // the pair is skipped exactly when the test alone would skip it.
+      const double bound = prev->gap_bound_m - (motion_m_[p.i] + motion_m_[p.j]);
+      if (bound > kSkipAbove) {
+        ++w.apart_by_bound;
+        next.separated = true;
+        next.axis = prev->axis;
+        next.gap_bound_m = bound;
+        continue;
+      }
+      const double gap = gap_along(p.i, p.j, prev->axis);
+      if (gap > kAxisMargin) {
+        next.separated = true;
+        next.axis = prev->axis;
+        next.gap_bound_m = gap;
+        continue;
+      }
     }
     if (p.i != posed_i) {  // pairs are sorted by i: each A is posed once per run
       posed_i = p.i;
@@ -388,6 +409,7 @@ void ContactPipeline::narrow_range(double dt_s, std::size_t begin, std::size_t e
       if (cp.depth_m < 0.0) {  // a separating axis: test it first next time
         next.separated = true;
         next.axis = cp.normal;
+        next.gap_bound_m = -cp.depth_m;
       }
       continue;
     }
@@ -496,7 +518,9 @@ void ContactPipeline::run(const FloeSoA& floes, std::span<const core::Pose> hull
     sy_[k] = floes.y[i];
     sz_[k] = floes.z[i];
     sr_[k] = radius_m_[i];
-    kinematics_[i] = FloeKinematics{floes.pose(i), floes.twist(i)};
+    const FloeKinematics now{floes.pose(i), floes.twist(i)};
+    motion_m_[i] = support_motion_bound_m(kinematics_[i].pose, now.pose, radius_m_[i]);
+    kinematics_[i] = now;
   }
   timers_.pose_s += seconds_since(t0);
   t0 = Clock::now();
@@ -517,6 +541,10 @@ void ContactPipeline::run(const FloeSoA& floes, std::span<const core::Pose> hull
   parallel(pairs_.size(),
            [&](std::size_t b, std::size_t e, Worker& w) { narrow_range(dt_s, b, e, w); });
   axes_prev_.swap(axes_next_);
+  for (Worker& w : workers_) {
+    timers_.pairs_apart_by_bound += w.apart_by_bound;
+    w.apart_by_bound = 0;
+  }
   // Only contacts are kept; workers hold contiguous pair ranges, so concatenating their lists in
   // worker order keeps the (i, j) order. One worker's list is taken whole (a swap, not a copy of
   // some hundred kilobytes per run); the worker clears what it gets back at its next range.

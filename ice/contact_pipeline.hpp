@@ -66,6 +66,8 @@ struct ContactOutput {
 struct ContactTimers {
   double pose_s = 0.0, broadphase_s = 0.0, narrowphase_s = 0.0, hull_s = 0.0, reduce_s = 0.0;
   std::uint64_t calls = 0, candidate_pairs = 0;
+  // Candidate pairs kept apart by the motion bound alone (no separating-axis test).
+  std::uint64_t pairs_apart_by_bound = 0;
 };
 
 class ContactPipeline {
@@ -151,10 +153,13 @@ class ContactPipeline {
   // Separating-axis cache (a cheap rejection for candidate pairs that do not touch): for each
   // candidate pair of the last run, in (i, j) order, the axis that separated it (global frame).
   // It is a hint only: a gap > 0 along any axis proves separation, so results do not depend on it.
+  // With it a lower bound of the gap along the axis (m): the gap when it was last computed, less
+  // the motion bounds of both floes in every run since.
   struct SeparatingAxis {
     std::uint32_t i = 0, j = 0;
     bool separated = false;
     core::Vec3 axis = core::Vec3::Zero();
+    double gap_bound_m = 0.0;
   };
   // Gap along the global axis n between floes i and j (> 0: proven apart) from the body-frame
   // vertices and the poses: no posing of the full polyhedra.
@@ -197,6 +202,7 @@ class ContactPipeline {
     std::vector<std::uint32_t> pose_id;
     std::vector<std::uint64_t> pose_run;
     std::uint64_t run = 0;
+    std::uint64_t apart_by_bound = 0;  // pairs skipped by the motion bound (ContactTimers)
     std::vector<std::uint32_t> triangles, stamp;
     std::uint32_t stamp_value = 0;
     core::HugePageVector<PairResult> pair_results;  // this worker's floe-floe contacts, in order
@@ -234,6 +240,11 @@ class ContactPipeline {
     core::Twist twist;
   };
   core::HugePageVector<FloeKinematics> kinematics_;
+  // Per floe, the motion bound from its pose in the run before to this run's
+  // (support_motion_bound_m): what the separating-axis bounds lose per run. A floe inactive in
+  // between is measured from its last recorded pose, still a bound; no pair has a cached axis at
+  // the first run.
+  core::HugePageVector<double> motion_m_;
   std::vector<CandidatePair> pairs_;
   // The separating axes of the last run's pairs, and this run's (one per pair).
   core::HugePageVector<SeparatingAxis> axes_prev_, axes_next_;

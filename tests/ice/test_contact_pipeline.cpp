@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "contact_test_bodies.hpp"
 #include "core/errors.hpp"
@@ -113,6 +114,41 @@ TEST(ContactPipeline, LargeFieldPrefetchesPartnersAndKeepsItsResults) {
     ASSERT_EQ(o1.fy[i], o2.fy[i]) << i;
     ASSERT_EQ(o1.tz[i], o2.tz[i]) << i;
   }
+}
+
+// A pair found apart along a cached axis is not tested again while the motion bound proves that
+// its floes cannot have closed the gap (ice/support_motion_bound.hpp). A stick spinning about its
+// centre sweeps its tip into a square that it never touched before: the bound must account for
+// the rotation (about 2 cm per run at the tip), so that the contact starts in the very run in
+// which the cold common plane finds it. A bound from the translation alone would keep the pair
+// apart for ever.
+TEST(ContactPipeline, MotionBoundKeepsApartOnlyPairsThatCannotHaveClosed) {
+  const std::vector<core::ConvexPolyhedron> shapes{testing::box_shape(4.0, 0.4, 0.5),
+                                                   testing::box_shape(2.0, 2.0, 0.5)};
+  ice::ContactPipeline p(shapes, {1000.0, 1000.0},
+                         {core::Mat3::Identity() * 1000.0, core::Mat3::Identity() * 1000.0},
+                         default_settings());
+  std::vector<double> x{0.0, 2.8}, y{0.0, 0.0}, z{0.0, 0.0}, qw(2), qx{0.0, 0.0}, qy{0.0, 0.0},
+      qz(2), zero{0.0, 0.0};
+  const ice::FloeSoA f{x, y, z, qw, qx, qy, qz, zero, zero, zero, zero, zero, zero};
+  int first_contact = -1;
+  for (int run = 0; run < 200 && first_contact < 0; ++run) {
+    // The stick turns from along y towards the square by 0.01 rad per run; the square stays.
+    const core::Quat q(Eigen::AngleAxisd(0.5 * std::numbers::pi - 0.01 * run, Vec3::UnitZ()));
+    qw = {q.w(), 1.0};
+    qz = {q.z(), 0.0};
+    ice::ContactOutput o;
+    p.commit(f, {}, {}, 1e-3, &o);
+    // No contact yet, so no warm start: the pipeline's common plane is the cold one.
+    const bool touching = p.probe_pair(f, 0, 1).in_contact;
+    ASSERT_EQ(o.floe_floe_contacts, touching ? 1u : 0u) << "run " << run;
+    if (touching) first_contact = run;
+  }
+  // The tip's corner (2.01 m out) reaches the square's face at x = 1.8 m after about a hundred
+  // runs (at 32 degrees from the x axis).
+  EXPECT_GT(first_contact, 50);
+  // Most runs before it were decided by the bound alone.
+  EXPECT_GT(p.timers().pairs_apart_by_bound, 30u);
 }
 
 // The pipeline poses floes from its packed copy of the shapes: it must give the very bits that
