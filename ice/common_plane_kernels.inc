@@ -514,7 +514,7 @@ int band_edges(const PosedPolyhedron& p, const Vec3& n0, double band, int* out) 
 }
 
 // The same for B, written as structure of arrays (x, y, z) for the edge-pair lanes, padded with
-// zeros to the next lane; computed before the face candidates, so that these scalar stores have
+// zeros to the next lane (the arrays have room for a whole register past the last edge); computed before the face candidates, so that these scalar stores have
 // reached the cache when the lanes load them (a vector load from several pending stores is not
 // forwarded and waits).
 int band_edges_soa(const PosedPolyhedron& p, const Vec3& n0, double band, double* ex, double* ey,
@@ -527,7 +527,12 @@ int band_edges_soa(const PosedPolyhedron& p, const Vec3& n0, double band, double
     ez[k] = e.z();
     k += in_band(e, n0, band) ? 1 : 0;
   }
-  for (int j = k; j < k + kLaneWidth - 1; ++j) ex[j] = ey[j] = ez[j] = 0.0;
+  // The padding as one vector store per array: GCC turned a loop of scalar stores into three
+  // memset calls (1 % of the bench's instructions).
+  const Lanes zero{};
+  std::memcpy(&ex[k], &zero, sizeof zero);
+  std::memcpy(&ey[k], &zero, sizeof zero);
+  std::memcpy(&ez[k], &zero, sizeof zero);
   return k;
 }
 
