@@ -49,10 +49,12 @@ int convex_hull_2d(P2* pts, int n, P2* out) {
 // them: counter-clockwise from the least (u, w). Only if every turn is strictly convex by a margin
 // far above the rounding of cross2 (about 8 eps S^2 for coordinates up to S), so that the hull's
 // own orientation tests, which take the same four triangles in another order, cannot decide
-// otherwise; else false and the caller takes the general hull.
-bool convex_quad_in_hull_order(const P2& p0, const P2& p1, const P2& p2, const P2& p3, P2* hull) {
-  const double s = std::max({std::abs(p0.u), std::abs(p0.w), std::abs(p1.u), std::abs(p1.w),
-                             std::abs(p2.u), std::abs(p2.w), std::abs(p3.u), std::abs(p3.w)});
+// otherwise; else false and the caller takes the general hull. s bounds every coordinate's
+// magnitude: any bound will do (a larger one only sends more slivers to the general hull), so
+// the caller gives one known before the points are (not their own maximum, whose chain of
+// compares waited on the last point: a sixth of the sections' profile samples).
+bool convex_quad_in_hull_order(const P2& p0, const P2& p1, const P2& p2, const P2& p3, double s,
+                               P2* hull) {
   const double margin = 1e-12 * s * s;
   const double c0 = cross2(p0, p1, p2), c1 = cross2(p1, p2, p3), c2 = cross2(p2, p3, p0),
                c3 = cross2(p3, p0, p1);
@@ -98,6 +100,17 @@ unsigned lane_bits(Mask m) {
   unsigned bits = 0;
   for (int l = 0; l < kLaneWidth; ++l) bits |= unsigned{m[l] != 0} << l;
   return bits;
+#endif
+}
+// Square roots lane by lane (correctly rounded, so the same bits as std::sqrt of each lane).
+Lanes lane_sqrt(Lanes v) {
+#if ICESIM_KERNELS_AVX
+  return (Lanes)_mm256_sqrt_pd((__m256d)v);
+#elif defined(__SSE2__)
+  return (Lanes)_mm_sqrt_pd((__m128d)v);
+#else
+  for (int l = 0; l < kLaneWidth; ++l) v[l] = std::sqrt(v[l]);
+  return v;
 #endif
 }
 template <int Sign>
@@ -191,7 +204,15 @@ int plane_section(const PosedPolyhedron& p, const double* sv, double h, const Ve
     // edges, no side edge. The bottom face joins its two crossings, the top face its two, and
     // each side face one bottom crossing to the top one above it, so the cycle is b1 b2 t2 t1
     // (pts 0 1 3 2): no sorting needed.
-    if (m == 4 && bottom == top && convex_quad_in_hull_order(pts[0], pts[1], pts[3], pts[2], hull))
+    // Every section point x lies within the bounding sphere, so |u . x|, |w . x| <= |x| <=
+    // |centre| + radius <= sqrt(3) max_i |centre_i| + radius (the margin above has a factor of
+    // hundreds to spare for the rounding of this bound).
+    const Vec3& c = p.centre;
+    const double bound =
+        1.7320508075688772 * std::max(std::max(std::abs(c.x()), std::abs(c.y())), std::abs(c.z())) +
+        p.radius_m;
+    if (m == 4 && bottom == top &&
+        convex_quad_in_hull_order(pts[0], pts[1], pts[3], pts[2], bound, hull))
       return 4;
   } else {
     for (const auto& e : p.shape->edges()) {
@@ -514,9 +535,9 @@ int band_edges(const PosedPolyhedron& p, const Vec3& n0, double band, int* out) 
 }
 
 // The same for B, written as structure of arrays (x, y, z) for the edge-pair lanes, padded with
-// zeros to the next lane (the arrays have room for a whole register past the last edge); computed before the face candidates, so that these scalar stores have
-// reached the cache when the lanes load them (a vector load from several pending stores is not
-// forwarded and waits).
+// zeros to the next lane (the arrays have room for a whole register past the last edge); computed
+// before the face candidates, so that these scalar stores have reached the cache when the lanes
+// load them (a vector load from several pending stores is not forwarded and waits).
 int band_edges_soa(const PosedPolyhedron& p, const Vec3& n0, double band, double* ex, double* ey,
                    double* ez) {
   int k = 0;
@@ -605,11 +626,15 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
         const unsigned drop = lane_bits((q2 < tiny) | (qa * qa < cone2v * q2));
         unsigned keep = ~drop & ((1u << std::min(kLaneWidth, nb - j0)) - 1);
         if (keep == 0) continue;
-        alignas(32) std::array<double, kLaneWidth> cx, cy, cz, len2, along;
+        // 1 / |q| for all lanes at once: a lane's square root and division are correctly rounded,
+        // so the same bits as the scalar ones, and the kept pairs no longer queue for the divider
+        // one by one. The dropped lanes' values (possibly of a zero length) are never read.
+        const Lanes inv_len = (Lanes{} + 1.0) / lane_sqrt(q2);
+        alignas(32) std::array<double, kLaneWidth> cx, cy, cz, inv, along;
         std::memcpy(cx.data(), &qx, sizeof qx);
         std::memcpy(cy.data(), &qy, sizeof qy);
         std::memcpy(cz.data(), &qz, sizeof qz);
-        std::memcpy(len2.data(), &q2, sizeof q2);
+        std::memcpy(inv.data(), &inv_len, sizeof inv_len);
         std::memcpy(along.data(), &qa, sizeof qa);
         for (; keep != 0; keep &= keep - 1) {
           const int l = std::countr_zero(keep);
@@ -617,8 +642,7 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
           // NaN, as the scalar test), not a branch or a select, which GCC compiles as a branch:
           // the sign is data, about half each way. One division instead of three; (-c) inv and
           // c (-inv) are the same bits.
-          const double inv = 1.0 / std::sqrt(len2[l]);
-          const double scale = std::bit_cast<double>(std::bit_cast<std::uint64_t>(inv) ^
+          const double scale = std::bit_cast<double>(std::bit_cast<std::uint64_t>(inv[l]) ^
                                                      (std::uint64_t{along[l] < 0.0} << 63));
           const Vec3 n = Vec3(cx[l], cy[l], cz[l]) * scale;
           if (add(n, CandidateBatch::kGeneral, 0.0)) return separated(s, r);
