@@ -11,7 +11,7 @@
 #include "core/errors.hpp"
 
 #if defined(__SSE2__)
-#include <immintrin.h>  // the section masks and lane compares (movmskpd; VEX-encoded in the AVX copy)
+#include <immintrin.h>  // lane compares' masks (movmskpd) and square roots; VEX in the AVX copy
 #endif
 
 // The AVX copy of the kernels: x86-64 with GCC or clang (their target pragmas and runtime CPU

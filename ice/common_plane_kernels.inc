@@ -50,7 +50,7 @@ int convex_hull_2d(P2* pts, int n, P2* out) {
 // far above the rounding of cross2 (about 8 eps S^2 for coordinates up to S), so that the hull's
 // own orientation tests, which take the same four triangles in another order, cannot decide
 // otherwise; else false and the caller takes the general hull. s bounds every coordinate's
-// magnitude: any bound will do (a larger one only sends more slivers to the general hull), so
+// magnitude: any upper bound will do (a larger one only sends more slivers to the general hull), so
 // the caller gives one known before the points are (not their own maximum, whose chain of
 // compares waited on the last point: a sixth of the sections' profile samples).
 bool convex_quad_in_hull_order(const P2& p0, const P2& p1, const P2& p2, const P2& p3, double s,
@@ -200,17 +200,18 @@ int plane_section(const PosedPolyhedron& p, const double* sv, double h, const Ve
       const int k = std::countr_zero(c);
       emit(k, n + k);
     }
-    // The usual cut of a level floe by a steep plane: two bottom and the same two top ring
-    // edges, no side edge. The bottom face joins its two crossings, the top face its two, and
-    // each side face one bottom crossing to the top one above it, so the cycle is b1 b2 t2 t1
-    // (pts 0 1 3 2): no sorting needed.
-    // Every section point x lies within the bounding sphere, so |u . x|, |w . x| <= |x| <=
-    // |centre| + radius <= sqrt(3) max_i |centre_i| + radius (the margin above has a factor of
-    // hundreds to spare for the rounding of this bound).
+    // An upper bound of the section's coordinates for the quad's margin: every section point x
+    // lies within the bounding sphere, so |u . x|, |w . x| <= |x| <= |centre| + radius <=
+    // sqrt(3) max_i |centre_i| + radius (the margin has a factor of hundreds to spare for the
+    // rounding of this bound).
     const Vec3& c = p.centre;
     const double bound =
         1.7320508075688772 * std::max(std::max(std::abs(c.x()), std::abs(c.y())), std::abs(c.z())) +
         p.radius_m;
+    // The usual cut of a level floe by a steep plane: two bottom and the same two top ring
+    // edges, no side edge. The bottom face joins its two crossings, the top face its two, and
+    // each side face one bottom crossing to the top one above it, so the cycle is b1 b2 t2 t1
+    // (pts 0 1 3 2): no sorting needed.
     if (m == 4 && bottom == top &&
         convex_quad_in_hull_order(pts[0], pts[1], pts[3], pts[2], bound, hull))
       return 4;

@@ -27,12 +27,13 @@ constexpr std::size_t kMinParallelItems = 256;
 
 // A cached separating axis rejects a pair only with a gap above this (m): far above the round-off
 // of the support values (1e-12 m at 1e4 m coordinates), so the full test decides every pair
-// closer than that and the cache cannot change a result.
+// closer than that.
 constexpr double kAxisMargin = 1e-9;
-// A pair whose gap along its cached axis, less the most its floes can have moved since that gap
-// was computed, still exceeds this (m) is not tested again: the test would find a gap above
-// kAxisMargin. The excess over the margin covers the round-off of the gaps and of the motion
-// bounds (about ten ulps of the coordinates: 2e-10 m at 100 km) many times over.
+// A pair whose gap along its cached axis (as the test gap_along computed it), less the most its
+// floes can have moved since, still exceeds this (m) is not tested again: the test would find a
+// gap above kAxisMargin. The excess over the margin covers the round-off of the two tests'
+// gaps and of the motion bounds (about ten ulps of the coordinates: 2e-10 m at 100 km) many
+// times over. A skip is a proof, so the cache cannot change a result.
 constexpr double kSkipAbove = kAxisMargin + 1e-6;
 
 // The pair loop prefetches the partner floe of the pair this many places ahead (a few hundred ns
@@ -369,10 +370,11 @@ void ContactPipeline::narrow_range(double dt_s, std::size_t begin, std::size_t e
     while (prev != axes_prev_.end() && before(*prev, p)) ++prev;
     if (prev != axes_prev_.end() && prev->i == p.i && prev->j == p.j && prev->separated) {
       // Still apart along last run's axis: proven by the bound when the floes cannot have closed
-      // the gap since it was computed (no floe data read), else by the test itself. Either way
-      // the pair is skipped exactly when the test alone would skip it.
+      // the gap since it was computed (only their motion bounds read, no shape or pose), else
+      // by the test itself. Either way the pair is skipped exactly when the test alone would
+      // skip it.
       const double bound = prev->gap_bound_m - (motion_m_[p.i] + motion_m_[p.j]);
-      if (bound > kSkipAbove) {
+      if (bounds_current_ && bound > kSkipAbove) {
         ++w.apart_by_bound;
         next.separated = true;
         next.axis = prev->axis;
@@ -407,9 +409,11 @@ void ContactPipeline::narrow_range(double dt_s, std::size_t begin, std::size_t e
     const CommonPlaneResult cp = common_plane(*posed_a, *posed_b, warm);
     if (!cp.in_contact || !(cp.depth_m > 0.0)) {
       if (cp.depth_m < 0.0) {  // a separating axis: test it first next time
+        // No bound yet (0): the search's gap along a face normal comes from the face's offset,
+        // which may lie below the vertices by the shape's construction tolerance, so the bound
+        // starts from the test's own gap at the next run.
         next.separated = true;
         next.axis = cp.normal;
-        next.gap_bound_m = -cp.depth_m;
       }
       continue;
     }
@@ -512,6 +516,10 @@ void ContactPipeline::run(const FloeSoA& floes, std::span<const core::Pose> hull
   // Spheres about the centres of mass, of the active floes only (slot k holds floe id_of(k)).
   const std::size_t m = all_active_ ? n : active_.size();
   const auto id_of = [&](std::size_t k) { return all_active_ ? k : std::size_t{active_[k]}; };
+  // The cached axes' bounds hold for the kinematics of the run that wrote them: if a run stops
+  // (throws) between the poses below and the axes' swap, the next run does not use them.
+  bounds_current_ = axes_consistent_;
+  axes_consistent_ = false;
   for (std::size_t k = 0; k < m; ++k) {
     const std::size_t i = id_of(k);
     sx_[k] = floes.x[i];
@@ -541,6 +549,7 @@ void ContactPipeline::run(const FloeSoA& floes, std::span<const core::Pose> hull
   parallel(pairs_.size(),
            [&](std::size_t b, std::size_t e, Worker& w) { narrow_range(dt_s, b, e, w); });
   axes_prev_.swap(axes_next_);
+  axes_consistent_ = true;
   for (Worker& w : workers_) {
     timers_.pairs_apart_by_bound += w.apart_by_bound;
     w.apart_by_bound = 0;

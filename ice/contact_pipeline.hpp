@@ -152,9 +152,10 @@ class ContactPipeline {
   };
   // Separating-axis cache (a cheap rejection for candidate pairs that do not touch): for each
   // candidate pair of the last run, in (i, j) order, the axis that separated it (global frame).
-  // It is a hint only: a gap > 0 along any axis proves separation, so results do not depend on it.
-  // With it a lower bound of the gap along the axis (m): the gap when it was last computed, less
-  // the motion bounds of both floes in every run since.
+  // The axis is a hint: a gap > 0 along any axis proves separation. With it a lower bound of the
+  // gap along the axis (m): the test's gap when it was last computed, less the motion bounds of
+  // both floes in every run since (0 until the test has run). A skip by the bound is a proof
+  // too, so results do not depend on the cache.
   struct SeparatingAxis {
     std::uint32_t i = 0, j = 0;
     bool separated = false;
@@ -241,10 +242,12 @@ class ContactPipeline {
   };
   core::HugePageVector<FloeKinematics> kinematics_;
   // Per floe, the motion bound from its pose in the run before to this run's
-  // (support_motion_bound_m): what the separating-axis bounds lose per run. A floe inactive in
-  // between is measured from its last recorded pose, still a bound; no pair has a cached axis at
-  // the first run.
+  // (support_motion_bound_m): what the separating-axis bounds lose per run. Every pair with a
+  // cached axis had both floes active in the run before, so their recorded poses are that run's.
   core::HugePageVector<double> motion_m_;
+  // Whether axes_prev_ was written by the run right before (its bounds then match motion_m_),
+  // and whether this run uses the bounds.
+  bool axes_consistent_ = false, bounds_current_ = false;
   std::vector<CandidatePair> pairs_;
   // The separating axes of the last run's pairs, and this run's (one per pair).
   core::HugePageVector<SeparatingAxis> axes_prev_, axes_next_;
