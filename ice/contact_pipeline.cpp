@@ -41,6 +41,8 @@ constexpr double kSkipAbove = kAxisMargin + 1e-6;
 // lines of its packed record.
 constexpr std::size_t kPrefetchPairs = 8;
 constexpr int kPrefetchLines = 10;
+// The packed array's padding past the last record, so that those lines stay inside it (doubles).
+constexpr std::size_t kPrefetchPadDoubles = kPrefetchLines * 64 / sizeof(double);
 // Prefetch only when the packed records exceed this (bytes): smaller fields stay in cache.
 constexpr std::size_t kPrefetchAboveBytes = std::size_t{4} << 20;
 
@@ -88,7 +90,7 @@ ContactPipeline::ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes
                                       : 3 * sh.num_vertices() + 4 * sh.num_faces();
     packed_size += 3 * sh.edge_directions().size();
   }
-  packed_.reserve(packed_size + kPrefetchLines * 64 / sizeof(double));
+  packed_.reserve(packed_size + kPrefetchPadDoubles);
   for (std::size_t i = 0; i < n; ++i) {
     const core::ConvexPolyhedron& sh = shapes_[i];
     PackedShape& ps = packed_shape_[i];
@@ -126,7 +128,7 @@ ContactPipeline::ContactPipeline(std::vector<core::ConvexPolyhedron> floe_shapes
   prefetch_partners_ = sizeof(double) * packed_.size() > kPrefetchAboveBytes;
   // Padding, so that the prefetch's fixed line count from the last records' starts stays inside
   // the array.
-  packed_.resize(packed_.size() + kPrefetchLines * 64 / sizeof(double), 0.0);
+  packed_.resize(packed_.size() + kPrefetchPadDoubles, 0.0);
   sx_.resize(n);
   sy_.resize(n);
   sz_.resize(n);
@@ -300,15 +302,15 @@ double ContactPipeline::gap_along(std::size_t i, std::size_t j, const Vec3& n) c
       for (int i = 0; i < ring; ++i, v += stride) m = std::max(m, v[0] * db.x() + v[1] * db.y());
       m += std::max(head[kHeadZBottom] * db.z(), head[kHeadZTop] * db.z());
     } else {
-      for (int i = 0; i < packed_shape_[k].vertices; ++i, v += 3)
-        m = std::max(m, Vec3(v[0], v[1], v[2]).dot(db));
+      for (int i = 0; i < ps.vertices; ++i, v += 3) m = std::max(m, Vec3(v[0], v[1], v[2]).dot(db));
     }
     return pose.position.dot(d) + m;
   };
   return -support(j, -n) - support(i, n);  // min_B n.b - max_A n.a
 }
 
-void ContactPipeline::narrow_range(double dt_s, std::size_t begin, std::size_t end, Worker& w) {
+void ContactPipeline::narrow_range(double dt_s, bool use_bounds, std::size_t begin, std::size_t end,
+                                   Worker& w) {
   std::uint32_t posed_i = std::numeric_limits<std::uint32_t>::max();
   core::Pose pose_a, pose_b;
   core::Twist twist_a, twist_b;
@@ -352,18 +354,20 @@ void ContactPipeline::narrow_range(double dt_s, std::size_t begin, std::size_t e
     // (record size and alignment) would be mispredicted; ten lines hold a heptagonal prism's
     // record (8 to 12 measured the same at N = 98 599, 6 slower). Only for fields whose records
     // do not fit in cache (prefetch_partners_): at N = 1000 the instructions cost 1 %.
-    if (prefetch_partners_ && k + kPrefetchPairs < end) {
-      const std::uint32_t j = pairs_[k + kPrefetchPairs].j;
-      const auto* rec = reinterpret_cast<const char*>(packed_.data() + packed_shape_[j].offset);
-      for (int l = 0; l < kPrefetchLines; ++l) __builtin_prefetch(rec + 64 * l);
-      const auto* kin = reinterpret_cast<const char*>(&kinematics_[j]);
-      __builtin_prefetch(kin);  // the pose lies in these two lines
-      __builtin_prefetch(kin + 64);
-      __builtin_prefetch(&mass_kg_[j]);
-      __builtin_prefetch(&radius_m_[j]);
+    if (prefetch_partners_) {
+      if (k + kPrefetchPairs < end) {
+        const std::uint32_t j = pairs_[k + kPrefetchPairs].j;
+        const auto* rec = reinterpret_cast<const char*>(packed_.data() + packed_shape_[j].offset);
+        for (int l = 0; l < kPrefetchLines; ++l) __builtin_prefetch(rec + 64 * l);
+        const auto* kin = reinterpret_cast<const char*>(&kinematics_[j]);
+        __builtin_prefetch(kin);  // the pose lies in these two lines
+        __builtin_prefetch(kin + 64);
+        __builtin_prefetch(&mass_kg_[j]);
+        __builtin_prefetch(&radius_m_[j]);
+      }
+      if (k + 2 * kPrefetchPairs < end)  // the record's address, read above
+        __builtin_prefetch(&packed_shape_[pairs_[k + 2 * kPrefetchPairs].j]);
     }
-    if (prefetch_partners_ && k + 2 * kPrefetchPairs < end)  // the record's address, read above
-      __builtin_prefetch(&packed_shape_[pairs_[k + 2 * kPrefetchPairs].j]);
     const CandidatePair& p = pairs_[k];
     SeparatingAxis& next = axes_next_[k];
     next = SeparatingAxis{p.i, p.j, false, Vec3::Zero()};
@@ -374,7 +378,7 @@ void ContactPipeline::narrow_range(double dt_s, std::size_t begin, std::size_t e
       // by the test itself. Either way the pair is skipped exactly when the test alone would
       // skip it.
       const double bound = prev->gap_bound_m - (motion_m_[p.i] + motion_m_[p.j]);
-      if (bounds_current_ && bound > kSkipAbove) {
+      if (use_bounds && bound > kSkipAbove) {
         ++w.apart_by_bound;
         next.separated = true;
         next.axis = prev->axis;
@@ -518,7 +522,7 @@ void ContactPipeline::run(const FloeSoA& floes, std::span<const core::Pose> hull
   const auto id_of = [&](std::size_t k) { return all_active_ ? k : std::size_t{active_[k]}; };
   // The cached axes' bounds hold for the kinematics of the run that wrote them: if a run stops
   // (throws) between the poses below and the axes' swap, the next run does not use them.
-  bounds_current_ = axes_consistent_;
+  const bool use_bounds = axes_consistent_;
   axes_consistent_ = false;
   for (std::size_t k = 0; k < m; ++k) {
     const std::size_t i = id_of(k);
@@ -546,8 +550,9 @@ void ContactPipeline::run(const FloeSoA& floes, std::span<const core::Pose> hull
 
   t0 = Clock::now();
   axes_next_.resize(pairs_.size());
-  parallel(pairs_.size(),
-           [&](std::size_t b, std::size_t e, Worker& w) { narrow_range(dt_s, b, e, w); });
+  parallel(pairs_.size(), [&](std::size_t b, std::size_t e, Worker& w) {
+    narrow_range(dt_s, use_bounds, b, e, w);
+  });
   axes_prev_.swap(axes_next_);
   axes_consistent_ = true;
   for (Worker& w : workers_) {

@@ -213,7 +213,8 @@ class ContactPipeline {
 
   void run(const FloeSoA& floes, std::span<const core::Pose> hull_poses,
            std::span<const core::Twist> hull_twists, double dt_s, ContactOutput& out);
-  void narrow_range(double dt_s, std::size_t begin, std::size_t end, Worker& w);
+  // use_bounds: whether the cached axes' gap bounds hold (axes_consistent_ at the run's start).
+  void narrow_range(double dt_s, bool use_bounds, std::size_t begin, std::size_t end, Worker& w);
   void hull_range(std::size_t hull, const core::Pose& pose, const core::Twist& twist, double dt_s,
                   std::size_t begin, std::size_t end, Worker& w);
   void parallel(std::size_t n, const std::function<void(std::size_t, std::size_t, Worker&)>& f);
@@ -245,9 +246,8 @@ class ContactPipeline {
   // (support_motion_bound_m): what the separating-axis bounds lose per run. Every pair with a
   // cached axis had both floes active in the run before, so their recorded poses are that run's.
   core::HugePageVector<double> motion_m_;
-  // Whether axes_prev_ was written by the run right before (its bounds then match motion_m_),
-  // and whether this run uses the bounds.
-  bool axes_consistent_ = false, bounds_current_ = false;
+  // Whether axes_prev_ was written by the run right before (its bounds then match motion_m_).
+  bool axes_consistent_ = false;
   std::vector<CandidatePair> pairs_;
   // The separating axes of the last run's pairs, and this run's (one per pair).
   core::HugePageVector<SeparatingAxis> axes_prev_, axes_next_;
