@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 mode="${1:-run}"
-packages=(cmake g++ ninja-build pkg-config git
+packages=(cmake clang g++ ninja-build pkg-config git
   libeigen3-dev libfcl-dev libccd-dev libsundials-dev libfftw3-dev libhdf5-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-h5py python3-numpy python3-matplotlib openmpi-bin libopenmpi-dev)
