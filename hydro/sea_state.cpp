@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "core/errors.hpp"
-#include "hydro/sin_cos.hpp"
+#include "core/sin_cos.hpp"
 
 namespace icesim::hydro {
 
@@ -163,7 +163,7 @@ void SeaState::kinematics_chunks(double t, std::span<const double> x, std::span<
         double* si = cs + i * chunk_points;
         for (std::size_t j = 0; j < q; ++j) {
           const double psi = kx * xp[j] + ky * yp[j] + ph;
-          sin_cos(psi, si[j], ci[j]);
+          core::sin_cos(psi, si[j], ci[j]);
           eta[j] += a * ci[j];  // Airy eta
         }
       }
@@ -191,7 +191,7 @@ void SeaState::kinematics_chunks(double t, std::span<const double> x, std::span<
           sn = si[j];
         } else {
           const double psi = kx * xp[j] + ky * yp[j] + ph;
-          sin_cos(psi, sn, c);
+          core::sin_cos(psi, sn, c);
         }
         const double ep = std::exp(k * ze[j]);
         // e^-k(z+2h); e^kz underflows only where e^-2kh already has (kh > ~372), then 0.
@@ -296,7 +296,7 @@ void SeaState::surface_patch_chunks(double t, std::span<const double> x, std::sp
       for (std::size_t j = 0; j < q; ++j) {
         const double psi = kx * xp[j] + ky * yp[j] + ph;
         double c, sn;
-        sin_cos(psi, sn, c);
+        core::sin_cos(psi, sn, c);
         ci[j] = c;
         si[j] = sn;
         const double wa = weighted ? weight(out.area_weight, p0 + j, i) : 1.0;

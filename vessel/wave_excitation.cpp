@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "core/sin_cos.hpp"
 
 namespace icesim::vessel {
 
@@ -112,8 +113,9 @@ core::Vec6 WaveExcitation::force(double t, double x, double y, double psi, doubl
     const double we = omega_[m] - k_[m] * u * std::cos(beta);  // encounter frequency
     // Incident-wave phase at the ship: a cos(w t - k.x - phi) = Re{a exp(j arg)}
     const double arg = omega_[m] * t - k_[m] * (x * cos_dir_[m] + y * sin_dir_[m]) - phase_[m];
-    const std::complex<double> e =
-        amplitude_[m] * std::complex<double>(std::cos(arg), std::sin(arg));
+    double sin_arg, cos_arg;
+    core::sin_cos(arg, sin_arg, cos_arg);
+    const std::complex<double> e = amplitude_[m] * std::complex<double>(cos_arg, sin_arg);
     eta += e.real();
     // One table search per component, shared by the DOFs.
     const Bracket k = bracket(by_wave_frequency_ ? omega_[m] : we, beta);
