@@ -9,6 +9,10 @@
 // the two support planes. The contact area is the intersection of the two bodies' sections by the
 // common plane (Hopkins: the bodies' edges clipped against the plane), the contact point its
 // centroid. Everything runs in fixed-capacity stack buffers: no allocation.
+#include <array>
+#include <span>
+#include <vector>
+
 #include "core/convex_polyhedron.hpp"
 #include "core/types.hpp"
 
@@ -28,6 +32,10 @@ struct CommonPlaneResult {
 struct CommonPlaneOptions {
   // Warm start considers only candidate normals within this angle of the previous normal (cosine).
   double warm_cone_cos = 0.9;  // about 26 degrees
+  // The contact region of two near-rectangular sections (the side contact of two level floes)
+  // from their four tighter edge lines instead of the general clip: the same region up to
+  // round-off (docs/contact.md, Contact area and point). Off only to compare the two.
+  bool near_rectangle_region = true;
 };
 
 // The instruction sets the kernels are compiled for. common_plane() and common_plane_triangle()
@@ -61,5 +69,15 @@ CommonPlaneResult common_plane_triangle(const core::Vec3& t0, const core::Vec3& 
 CommonPlaneResult common_plane_triangle(const core::Vec3& t0, const core::Vec3& t1,
                                         const core::Vec3& t2, int panel,
                                         const core::PosedPolyhedron& b, NarrowphaseIsa isa);
+
+// The contact region's intersection of two convex polygons on its own, for tests: a and b
+// counter-clockwise (u, w) points, at most kMaxPolygonIntersectionInput each (else
+// core::RunError). With near_rectangle_path, a pair of near-rectangular quads takes the path the
+// contact region takes (used_it says whether it applied); without, always the general clip
+// (Sutherland-Hodgman).
+inline constexpr int kMaxPolygonIntersectionInput = core::kMaxPolyVertices + core::kMaxPolyEdges;
+std::vector<std::array<double, 2>> convex_polygon_intersection(
+    std::span<const std::array<double, 2>> a, std::span<const std::array<double, 2>> b,
+    bool near_rectangle_path, bool& used_it, NarrowphaseIsa isa);
 
 }  // namespace icesim::ice

@@ -7,7 +7,7 @@
 
 namespace {
 
-constexpr int kMaxSectionPoints = core::kMaxPolyVertices + core::kMaxPolyEdges;
+constexpr int kMaxSectionPoints = kMaxPolygonIntersectionInput;
 
 struct P2 {
   double u, w;
@@ -257,6 +257,128 @@ int clip_convex(const P2* a, int na, const P2* b, int nb, P2* out) {
   return nc;
 }
 
+// The intersection of two convex quads that are both near-rectangles in the plane basis: the
+// usual contact region of two level floes pressed side to side (94 % of the contacts of the
+// settled benchmark pack). Their sections by a vertical plane are bottom, side, top and side,
+// with u vertical and w horizontal (plane_basis), so each quad's edges, counter-clockwise, run
+// within 26.6 degrees (minor component < half the major) of +u, +w, -u and -w: edge 0 low (it
+// bounds the low w side), 1 right, 2 high, 3 left. The region is the intersection of eight
+// half-planes, a pair per direction. Over the box B = bbox(a) n bbox(b), which contains the
+// region, the tighter half-plane of a pair is the same everywhere unless the pair's lines cross
+// within B's extent along them. Then the region is B n Z, with Z the quad of the four tighter
+// lines, and if Z lies in B it is Z itself. The Sutherland-Hodgman clip finds the same region in
+// four passes that each wait for the last one's divisions; here the four edges, and then the four
+// corners, are four vector lanes. Returns false, for the clip, when a pair's lines cross within
+// the extent (a pentagon or more), when Z is empty, inverted or a sliver, or when it leaves B;
+// else gives Z's corners counter-clockwise (from the left and low lines' one) in lanes zu, zw.
+// They are line crossings, so they equal the clip's up to round-off (not bit for bit).
+using V4 = double __attribute__((vector_size(32)));
+// Lane masks and lane rotations as macros and references: a function taking or returning V4 by
+// value would have an ABI that depends on the target.
+template <typename Mask>
+unsigned bits4(const Mask& m) {
+#if ICESIM_KERNELS_AVX
+  return static_cast<unsigned>(_mm256_movemask_pd((__m256d)m));
+#else
+  unsigned b = 0;
+  for (int l = 0; l < 4; ++l) b |= unsigned{m[l] != 0} << l;
+  return b;
+#endif
+}
+#define ICESIM_NEXT_LANE(v) (V4{(v)[1], (v)[2], (v)[3], (v)[0]})  // lane k gets lane k + 1
+#define ICESIM_PREV_LANE(v) (V4{(v)[3], (v)[0], (v)[1], (v)[2]})  // lane k gets lane k - 1
+double lane_min(const V4& v) { return std::min(std::min(v[0], v[1]), std::min(v[2], v[3])); }
+double lane_max(const V4& v) { return std::max(std::max(v[0], v[1]), std::max(v[2], v[3])); }
+
+// A quad in hull order (convex_hull_2d and convex_quad_in_hull_order: counter-clockwise from the
+// least (u, w)) starts at its low-left corner (the low edge first) or at its left-high one (the
+// left edge first). Its corners from the low edge's start, as u and w lanes; false if it is not a
+// near-rectangle. Which start it is is data, about half each way: a select, not a branch.
+bool near_rectangle(const P2* p, V4& u, V4& w) {
+  const V4 pu{p[0].u, p[1].u, p[2].u, p[3].u}, pw{p[0].w, p[1].w, p[2].w, p[3].w};
+  const V4 nu = ICESIM_NEXT_LANE(pu), nw = ICESIM_NEXT_LANE(pw);
+  const V4 du = nu - pu, dw = nw - pw;
+  const V4 half_u = (du < 0.0 ? -du : du) * 0.5, half_w = (dw < 0.0 ? -dw : dw) * 0.5;
+  const unsigned plus_u = bits4(du > half_w), minus_u = bits4(-du > half_w);
+  const unsigned plus_w = bits4(dw > half_u), minus_w = bits4(-dw > half_u);
+  const bool from_low = ((plus_u & 1) | (plus_w & 2) | (minus_u & 4) | (minus_w & 8)) == 15;
+  const bool from_left = ((plus_u & 2) | (plus_w & 4) | (minus_u & 8) | (minus_w & 1)) == 15;
+  if (!(from_low | from_left)) return false;
+  u = from_low ? pu : nu;
+  w = from_low ? pw : nw;
+  return true;
+}
+
+bool near_rectangles_intersection(const P2* pa, const P2* pb, V4& zu, V4& zw) {
+  V4 au, aw, bu, bw;
+  if (!near_rectangle(pa, au, aw) || !near_rectangle(pb, bu, bw)) return false;
+  double ulo = std::max(lane_min(au), lane_min(bu)), uhi = std::min(lane_max(au), lane_max(bu));
+  double wlo = std::max(lane_min(aw), lane_min(bw)), whi = std::min(lane_max(aw), lane_max(bw));
+  if (!((ulo < uhi) & (wlo < whi))) return false;  // empty or degenerate: the clip decides
+  // B enlarged a little, so that the corners' round-off does not take them out of it (any
+  // enlargement keeps the argument exact: the tighter lines are decided over the enlarged box).
+  const double s =
+      std::max(std::max(std::abs(ulo), std::abs(uhi)), std::max(std::abs(wlo), std::abs(whi)));
+  const double pad = 1e-9 * s;
+  ulo -= pad;
+  uhi += pad;
+  wlo -= pad;
+  whi += pad;
+  // Lane k: edge k of each quad, a0 -> a1 and b0 -> b1, directions d and e. b's side value
+  // (cross2(b0, b1, x)) at the point of a's line with coordinate c along the edge (u for edges 0
+  // and 2, w for 1 and 3) is s0 + (c - c0) k / dc, linear in c. Its sign at the two ends of B's
+  // extent, with the division by dc replaced by a multiplication by dc and by dc's sign, which
+  // the direction gives (+ for edges 0 and 1, - for 2 and 3).
+  const V4 du = ICESIM_NEXT_LANE(au) - au, dw = ICESIM_NEXT_LANE(aw) - aw;
+  const V4 eu = ICESIM_NEXT_LANE(bu) - bu, ew = ICESIM_NEXT_LANE(bw) - bw;
+  const V4 s0 = eu * (aw - bw) - ew * (au - bu);
+  const V4 k = eu * dw - ew * du;
+  const V4 c0{au[0], aw[1], au[2], aw[3]}, dc{du[0], dw[1], du[2], dw[3]};
+  const V4 lo{ulo, wlo, ulo, wlo}, hi{uhi, whi, uhi, whi}, sign{1.0, 1.0, -1.0, -1.0};
+  const V4 f_lo = sign * (dc * s0 + (lo - c0) * k), f_hi = sign * (dc * s0 + (hi - c0) * k);
+  // a's line inside b's half-plane over the extent: a's half-plane is the tighter; outside: b's.
+  const auto a_tighter = (f_lo >= 0.0) & (f_hi >= 0.0);
+  const auto b_tighter = (f_lo <= 0.0) & (f_hi <= 0.0);
+  if (bits4(a_tighter | b_tighter) != 15) return false;  // a pair's lines cross within the box
+  const V4 lu = a_tighter ? au : bu, lw = a_tighter ? aw : bw;  // the tighter lines: a point
+  const V4 tu = a_tighter ? du : eu, tw = a_tighter ? dw : ew;  // and the direction
+  // Corner k: line k - 1 (through p, direction q) crossing line k.
+  const V4 pu = ICESIM_PREV_LANE(lu), pw = ICESIM_PREV_LANE(lw);
+  const V4 qu = ICESIM_PREV_LANE(tu), qw = ICESIM_PREV_LANE(tw);
+  const V4 t = ((lu - pu) * tw - (lw - pw) * tu) / (qu * tw - qw * tu);
+  zu = pu + t * qu;
+  zw = pw + t * qw;
+  // Z is the quad of these corners if it turns left at each by more than the hull's margin
+  // (slivers go to the clip) and runs along each line's own direction (a quad of lines whose
+  // half-planes do not meet also turns left, along the reversed directions). Z in B (its corners
+  // in the box): the region is Z.
+  const V4 z1u = ICESIM_NEXT_LANE(zu), z1w = ICESIM_NEXT_LANE(zw);
+  const V4 z2u = ICESIM_NEXT_LANE(z1u), z2w = ICESIM_NEXT_LANE(z1w);
+  const V4 turn = (z1u - zu) * (z2w - zw) - (z1w - zw) * (z2u - zu);
+  const V4 along = (z1u - zu) * tu + (z1w - zw) * tw;
+  const auto in_box = (zu >= ulo) & (zu <= uhi) & (zw >= wlo) & (zw <= whi);
+  return bits4(in_box & (turn > 1e-12 * s * s) & (along > 0.0)) == 15;
+}
+#undef ICESIM_NEXT_LANE
+#undef ICESIM_PREV_LANE
+
+// The intersection of the two sections (convex, counter-clockwise) into out: by the
+// near-rectangle path where it applies and is allowed (used says whether), else by the clip;
+// returns its size. Inlined: with two callers (the contact region and the tests' entry) clang
+// kept it out of line, which cost 2 % of the contact benchmark's step.
+__attribute__((always_inline)) inline int section_intersection(const P2* pa, int na, const P2* pb,
+                                                               int nb, bool near_rectangle_path,
+                                                               P2* out, bool& used) {
+  V4 zu, zw;
+  used = near_rectangle_path && na == 4 && nb == 4 &&
+         near_rectangles_intersection(pa, pb, zu, zw);
+  if (used) {
+    for (int k = 0; k < 4; ++k) out[k] = P2{zu[k], zw[k]};
+    return 4;
+  }
+  return (na >= 3 && nb >= 3) ? clip_convex(pa, na, pb, nb, out) : 0;
+}
+
 // Area and centroid of a polygon (shoelace formula).
 double polygon_area_centroid(const P2* p, int n, P2& centroid) {
   double a2 = 0.0, cu = 0.0, cw = 0.0;
@@ -326,9 +448,12 @@ struct ContactFace {
 // whose extent along n is its own plane at offset top_a_plane.
 void contact_region(const P2* pa, int na, const P2* pb, int nb, const Vec3& n, const Vec3& u,
                     const Vec3& w, const Vec3& fallback, const PosedPolyhedron* a,
-                    double top_a_plane, const PosedPolyhedron& b, CommonPlaneResult& r) {
+                    double top_a_plane, const PosedPolyhedron& b, bool near_rectangle_region,
+                    CommonPlaneResult& r) {
   std::array<P2, 2 * kMaxSectionPoints> inter;
-  const int ni = (na >= 3 && nb >= 3) ? clip_convex(pa, na, pb, nb, inter.data()) : 0;
+  bool near_rectangles = false;
+  const int ni =
+      section_intersection(pa, na, pb, nb, near_rectangle_region, inter.data(), near_rectangles);
   P2 c{0.0, 0.0};
   double area = ni >= 3 ? polygon_area_centroid(inter.data(), ni, c) : 0.0;
   if (!(area > 0.0)) {
@@ -695,7 +820,7 @@ CommonPlaneResult common_plane(const PosedPolyhedron& a, const PosedPolyhedron& 
   const int npa = plane_section(a, sa.data(), r.plane_offset_m, u, w, pa.data());
   const int npb = plane_section(b, sb.data(), r.plane_offset_m, u, w, pb.data());
   contact_region(pa.data(), npa, pb.data(), npb, n, u, w, 0.5 * (a.centre + b.centre), &a, 0.0, b,
-                 r);
+                 options.near_rectangle_region, r);
   return r;
 }
 
@@ -725,7 +850,22 @@ CommonPlaneResult common_plane_triangle(const Vec3& t0, const Vec3& t1, const Ve
   support_values(b, n, sb.data());
   // B's cross-section by the common plane, clipped to the triangle.
   const int nb = plane_section(b, sb.data(), r.plane_offset_m, u, w, pb.data());
-  contact_region(tri.data(), 3, pb.data(), nb, n, u, w, b.centre, nullptr, ha, b, r);
+  contact_region(tri.data(), 3, pb.data(), nb, n, u, w, b.centre, nullptr, ha, b, false, r);
   r.in_contact = r.area_m2 > 0.0;
   return r;
+}
+
+// For tests (common_plane.hpp): at most kMaxSectionPoints points in a and in b (the caller
+// checks); out has room for twice that.
+int convex_polygon_intersection(const std::array<double, 2>* a, int na,
+                                const std::array<double, 2>* b, int nb, std::array<double, 2>* out,
+                                bool near_rectangle_path, bool& used_it) {
+  std::array<P2, kMaxSectionPoints> pa, pb;
+  std::array<P2, 2 * kMaxSectionPoints> pi;
+  for (int k = 0; k < na; ++k) pa[k] = P2{a[k][0], a[k][1]};
+  for (int k = 0; k < nb; ++k) pb[k] = P2{b[k][0], b[k][1]};
+  const int n =
+      section_intersection(pa.data(), na, pb.data(), nb, near_rectangle_path, pi.data(), used_it);
+  for (int k = 0; k < n; ++k) out[k] = {pi[k].u, pi[k].w};
+  return n;
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -482,6 +483,194 @@ TEST(CommonPlane, AvxKernelsEqualTheBaselineBitForBit) {
     panel_contacts += base.in_contact ? 1 : 0;
   }
   EXPECT_GT(panel_contacts, 50);
+}
+
+using Polygon2 = std::vector<std::array<double, 2>>;
+
+// Shoelace area and centroid.
+struct AreaCentroid {
+  double area = 0.0, u = 0.0, w = 0.0;
+};
+AreaCentroid area_centroid(const Polygon2& p) {
+  AreaCentroid r;
+  const size_t n = p.size();
+  for (size_t i = 0; i < n; ++i) {
+    const auto& a = p[i];
+    const auto& b = p[(i + 1) % n];
+    const double c = a[0] * b[1] - b[0] * a[1];
+    r.area += 0.5 * c;
+    r.u += (a[0] + b[0]) * c / 6.0;
+    r.w += (a[1] + b[1]) * c / 6.0;
+  }
+  if (r.area != 0.0) {
+    r.u /= r.area;
+    r.w /= r.area;
+  }
+  return r;
+}
+
+// The largest distance from a point of p to the nearest point of q.
+double farthest_from(const Polygon2& p, const Polygon2& q) {
+  double worst = 0.0;
+  for (const auto& a : p) {
+    double best = 1e300;
+    for (const auto& b : q) best = std::min(best, std::hypot(a[0] - b[0], a[1] - b[1]));
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+// A section as the common plane cuts a level floe side on: about a rectangle, 2 hu by 2 hw,
+// centred at (cu, cw), turned by `angle`, each corner moved by up to `jitter`; counter-clockwise
+// from the least (u, w) (hull order, as the sections are given), or from corner `start` if >= 0.
+Polygon2 near_rectangle(testing::Rng& rng, double cu, double cw, double hu, double hw,
+                        double angle, double jitter, int start = -1) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  Polygon2 p;
+  for (const auto& [x, y] : {std::pair{-hu, -hw}, std::pair{hu, -hw}, std::pair{hu, hw},
+                             std::pair{-hu, hw}}) {
+    p.push_back({cu + c * x - s * y + rng.uniform(-jitter, jitter),
+                 cw + s * x + c * y + rng.uniform(-jitter, jitter)});
+  }
+  size_t first = 0;
+  for (size_t i = 1; i < 4; ++i) {
+    if (p[i][0] < p[first][0] || (p[i][0] == p[first][0] && p[i][1] < p[first][1])) first = i;
+  }
+  if (start >= 0) first = static_cast<size_t>(start);
+  std::rotate(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(first), p.end());
+  return p;
+}
+
+// The contact region's near-rectangle path gives the general clip's region: the same polygon
+// (every corner of one within 1e-9 m of a corner of the other), area and centroid, on pairs of
+// floe-like sections (0.4-1.2 m by 4-12 m, 300 m from the origin as in a field, turned by up to
+// 0.4 rad) overlapping, nested, crossing and apart. The path must apply to most overlapping pairs
+// (else this tests nothing) and hand the others to the clip: lines crossing inside the region
+// (pentagons), turns beyond 26.6 degrees, starts other than the hull's. Its results are the same
+// bit for bit in both instruction sets.
+TEST(CommonPlane, NearRectangleRegionIsTheClipsRegion) {
+  testing::Rng rng(1717);
+  int trials = 0, overlapping = 0, fast = 0, fast_overlapping = 0;
+  double worst_corner = 0.0, worst_area = 0.0, worst_centroid = 0.0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const double cu = rng.uniform(-1.0, 1.0), cw = rng.uniform(-300.0, 300.0);
+    const double max_angle = trial % 4 == 3 ? 0.8 : 0.2;
+    const int start_a = trial % 5 == 4 ? rng.integer(0, 3) : -1;
+    const double hu = rng.uniform(0.2, 0.6), hw = rng.uniform(2.0, 6.0);
+    const double angle_a = rng.uniform(-max_angle, max_angle);
+    const Polygon2 a = near_rectangle(rng, cu, cw, hu, hw, angle_a, 0.01, start_a);
+    // B turned like A to within 0.01 rad (two floes of a level pack), or independently.
+    const double angle_b =
+        trial % 3 == 2 ? rng.uniform(-max_angle, max_angle) : angle_a + rng.uniform(-0.01, 0.01);
+    const Polygon2 b = near_rectangle(rng, cu + rng.uniform(-0.8, 0.8),
+                                      cw + rng.uniform(-10.0, 10.0), rng.uniform(0.2, 0.6),
+                                      rng.uniform(2.0, 6.0), angle_b, 0.01);
+    bool used = false, unused = true;
+    const Polygon2 clip = convex_polygon_intersection(a, b, false, unused, NarrowphaseIsa::kBaseline);
+    ASSERT_FALSE(unused);
+    const Polygon2 region =
+        convex_polygon_intersection(a, b, true, used, NarrowphaseIsa::kBaseline);
+    if (narrowphase_isa_available(NarrowphaseIsa::kAvx)) {
+      bool used_avx = false;
+      const Polygon2 avx = convex_polygon_intersection(a, b, true, used_avx, NarrowphaseIsa::kAvx);
+      ASSERT_EQ(used_avx, used) << trial;
+      ASSERT_EQ(avx.size(), region.size()) << trial;
+      for (size_t i = 0; i < avx.size(); ++i) {
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(avx[i][0]),
+                  std::bit_cast<std::uint64_t>(region[i][0])) << trial;
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(avx[i][1]),
+                  std::bit_cast<std::uint64_t>(region[i][1])) << trial;
+      }
+    }
+    ++trials;
+    const AreaCentroid ref = area_centroid(clip);
+    const bool overlaps = clip.size() >= 3 && ref.area > 1e-6;
+    overlapping += overlaps ? 1 : 0;
+    fast += used ? 1 : 0;
+    if (!used) continue;
+    ASSERT_TRUE(overlaps) << trial;  // the path takes only proper regions
+    ++fast_overlapping;
+    ASSERT_EQ(region.size(), 4u);
+    const AreaCentroid got = area_centroid(region);
+    worst_corner = std::max({worst_corner, farthest_from(region, clip), farthest_from(clip, region)});
+    worst_area = std::max(worst_area, std::abs(got.area - ref.area));
+    worst_centroid = std::max(worst_centroid, std::hypot(got.u - ref.u, got.w - ref.w));
+  }
+  std::printf("[ measured ] %d pairs, %d overlapping, %d by the near-rectangle path: corners "
+              "%.2e m, area %.2e m^2, centroid %.2e m\n",
+              trials, overlapping, fast, worst_corner, worst_area, worst_centroid);
+  // Coordinates up to 300 m carry a round-off of 6e-14 m, and a corner is a crossing of two
+  // lines at least 37 degrees apart: a few times that. The area moves by about the perimeter
+  // (up to 26 m) times that, 2e-12 m^2. The centroids, shoelace sums of products of 300 m
+  // coordinates divided by areas down to 1e-6 m^2, carry their own round-off of up to about
+  // 1e-9 m (7e-10 measured). 1e-9 m, 1e-10 m^2 and 1e-8 m are far below any contact's scale.
+  EXPECT_LT(worst_corner, 1e-9);
+  EXPECT_LT(worst_area, 1e-10);
+  EXPECT_LT(worst_centroid, 1e-8);
+  EXPECT_GT(fast_overlapping, overlapping / 2);        // the path applies to most
+  EXPECT_LT(fast_overlapping, overlapping - 100);      // and hands many to the clip
+}
+
+// In common_plane, the near-rectangle region changes nothing but the round-off of the area and
+// the point: level and tilted boxes side by side (face contacts, whose sections are
+// near-rectangles) and random prism pairs, cold and warm; the search, and so the normal and the
+// depth, are the same bit for bit.
+TEST(CommonPlane, NearRectangleRegionGivesTheClipsAreaAndPoint) {
+  testing::Rng rng(99);
+  CommonPlaneOptions with, without;
+  without.near_rectangle_region = false;
+  int contacts = 0;
+  double worst_area = 0.0, worst_point = 0.0;
+  const auto compare = [&](const PosedPolyhedron& a, const PosedPolyhedron& b, const Vec3* warm) {
+    const CommonPlaneResult f = common_plane(a, b, warm, with);
+    const CommonPlaneResult g = common_plane(a, b, warm, without);
+    ASSERT_EQ(f.in_contact, g.in_contact);
+    ASSERT_EQ(f.normal, g.normal);
+    ASSERT_EQ(f.depth_m, g.depth_m);
+    if (!f.in_contact) return;
+    ++contacts;
+    worst_area = std::max(worst_area, std::abs(f.area_m2 - g.area_m2));
+    worst_point = std::max(worst_point, (f.point - g.point).norm());
+  };
+  for (int trial = 0; trial < 600; ++trial) {
+    const double lx = rng.uniform(2.0, 6.0), ly = rng.uniform(2.0, 6.0), t = rng.uniform(0.3, 1.0);
+    const double mx = rng.uniform(2.0, 6.0), my = rng.uniform(2.0, 6.0), s = rng.uniform(0.3, 1.0);
+    const ConvexPolyhedron box_a = ConvexPolyhedron::from_prism(
+        {{-lx, -ly}, {lx, -ly}, {lx, ly}, {-lx, ly}}, -0.9 * t, 0.1 * t);
+    const ConvexPolyhedron box_b = ConvexPolyhedron::from_prism(
+        {{-mx, -my}, {mx, -my}, {mx, my}, {-mx, my}}, -0.9 * s, 0.1 * s);
+    const double tilt = std::array{0.0, 1e-3, 0.05}[trial % 3];
+    const auto turned = [&](double yaw) {
+      const Vec3 axis(rng.uniform(-1, 1), rng.uniform(-1, 1), 0.0);
+      return core::Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ())) *
+             core::Quat(Eigen::AngleAxisd(tilt * rng.uniform(0.5, 1.0), axis.normalized()));
+    };
+    const double yaw = rng.uniform(0.0, 6.3);
+    Pose pa, pb;
+    pa.position = Vec3(rng.uniform(-300, 300), rng.uniform(-300, 300), 0.0);
+    pa.orientation = turned(yaw);
+    pb.orientation = turned(yaw + rng.uniform(-0.05, 0.05));
+    // B beside A's +x face, overlapping it by up to 5 cm, slid along it and in height.
+    const Vec3 along = pa.orientation * Vec3::UnitX(), side = pa.orientation * Vec3::UnitY();
+    pb.position = pa.position + (lx + mx - rng.uniform(1e-4, 0.05)) * along +
+                  rng.uniform(-(ly + my), ly + my) * side + Vec3(0, 0, rng.uniform(-0.3, 0.3));
+    PosedPolyhedron a, b;
+    box_a.transform_into(pa, a);
+    box_b.transform_into(pb, b);
+    compare(a, b, nullptr);
+    const CommonPlaneResult cold = common_plane(a, b);
+    if (cold.in_contact) compare(a, b, &cold.normal);
+    // And a random prism pair (general sections).
+    Pair p = make_pair(rng, rng.uniform(-0.02, 0.08));
+    compare(p.wa, p.wb, nullptr);
+  }
+  std::printf("[ measured ] %d contacts: area %.2e m^2, point %.2e m\n", contacts, worst_area,
+              worst_point);
+  EXPECT_GT(contacts, 1000);
+  // The round-off of coordinates up to 420 m (1e-13 m) times the region's perimeter (up to 14 m),
+  // as in NearRectangleRegionIsTheClipsRegion: 1e-10 m^2 and 1e-9 m leave two orders of magnitude.
+  EXPECT_LT(worst_area, 1e-10);
+  EXPECT_LT(worst_point, 1e-9);
 }
 
 std::vector<Eigen::Vector2d> square(double half) {
