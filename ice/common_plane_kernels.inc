@@ -258,7 +258,7 @@ int clip_convex(const P2* a, int na, const P2* b, int nb, P2* out) {
 }
 
 // The intersection of two convex quads that are both near-rectangles in the plane basis: the
-// usual contact region of two level floes pressed side to side (94 % of the contacts of the
+// usual contact region of two level floes pressed side to side (96 % of the contacts of the
 // settled benchmark pack). Their sections by a vertical plane are bottom, side, top and side,
 // with u vertical and w horizontal (plane_basis), so each quad's edges, counter-clockwise, run
 // within 26.6 degrees (minor component < half the major) of +u, +w, -u and -w: edge 0 low (it
