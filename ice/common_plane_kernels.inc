@@ -370,8 +370,7 @@ __attribute__((always_inline)) inline int section_intersection(const P2* pa, int
                                                                int nb, bool near_rectangle_path,
                                                                P2* out, bool& used) {
   V4 zu, zw;
-  used = near_rectangle_path && na == 4 && nb == 4 &&
-         near_rectangles_intersection(pa, pb, zu, zw);
+  used = near_rectangle_path && na == 4 && nb == 4 && near_rectangles_intersection(pa, pb, zu, zw);
   if (used) {
     for (int k = 0; k < 4; ++k) out[k] = P2{zu[k], zw[k]};
     return 4;

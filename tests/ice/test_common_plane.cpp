@@ -523,12 +523,12 @@ double farthest_from(const Polygon2& p, const Polygon2& q) {
 // A section as the common plane cuts a level floe side on: about a rectangle, 2 hu by 2 hw,
 // centred at (cu, cw), turned by `angle`, each corner moved by up to `jitter`; counter-clockwise
 // from the least (u, w) (hull order, as the sections are given), or from corner `start` if >= 0.
-Polygon2 near_rectangle(testing::Rng& rng, double cu, double cw, double hu, double hw,
-                        double angle, double jitter, int start = -1) {
+Polygon2 near_rectangle(testing::Rng& rng, double cu, double cw, double hu, double hw, double angle,
+                        double jitter, int start = -1) {
   const double c = std::cos(angle), s = std::sin(angle);
   Polygon2 p;
-  for (const auto& [x, y] : {std::pair{-hu, -hw}, std::pair{hu, -hw}, std::pair{hu, hw},
-                             std::pair{-hu, hw}}) {
+  for (const auto& [x, y] :
+       {std::pair{-hu, -hw}, std::pair{hu, -hw}, std::pair{hu, hw}, std::pair{-hu, hw}}) {
     p.push_back({cu + c * x - s * y + rng.uniform(-jitter, jitter),
                  cw + s * x + c * y + rng.uniform(-jitter, jitter)});
   }
@@ -562,11 +562,12 @@ TEST(CommonPlane, NearRectangleRegionIsTheClipsRegion) {
     // B turned like A to within 0.01 rad (two floes of a level pack), or independently.
     const double angle_b =
         trial % 3 == 2 ? rng.uniform(-max_angle, max_angle) : angle_a + rng.uniform(-0.01, 0.01);
-    const Polygon2 b = near_rectangle(rng, cu + rng.uniform(-0.8, 0.8),
-                                      cw + rng.uniform(-10.0, 10.0), rng.uniform(0.2, 0.6),
-                                      rng.uniform(2.0, 6.0), angle_b, 0.01);
+    const Polygon2 b =
+        near_rectangle(rng, cu + rng.uniform(-0.8, 0.8), cw + rng.uniform(-10.0, 10.0),
+                       rng.uniform(0.2, 0.6), rng.uniform(2.0, 6.0), angle_b, 0.01);
     bool used = false, unused = true;
-    const Polygon2 clip = convex_polygon_intersection(a, b, false, unused, NarrowphaseIsa::kBaseline);
+    const Polygon2 clip =
+        convex_polygon_intersection(a, b, false, unused, NarrowphaseIsa::kBaseline);
     ASSERT_FALSE(unused);
     const Polygon2 region =
         convex_polygon_intersection(a, b, true, used, NarrowphaseIsa::kBaseline);
@@ -577,9 +578,11 @@ TEST(CommonPlane, NearRectangleRegionIsTheClipsRegion) {
       ASSERT_EQ(avx.size(), region.size()) << trial;
       for (size_t i = 0; i < avx.size(); ++i) {
         ASSERT_EQ(std::bit_cast<std::uint64_t>(avx[i][0]),
-                  std::bit_cast<std::uint64_t>(region[i][0])) << trial;
+                  std::bit_cast<std::uint64_t>(region[i][0]))
+            << trial;
         ASSERT_EQ(std::bit_cast<std::uint64_t>(avx[i][1]),
-                  std::bit_cast<std::uint64_t>(region[i][1])) << trial;
+                  std::bit_cast<std::uint64_t>(region[i][1]))
+            << trial;
       }
     }
     ++trials;
@@ -592,13 +595,15 @@ TEST(CommonPlane, NearRectangleRegionIsTheClipsRegion) {
     ++fast_overlapping;
     ASSERT_EQ(region.size(), 4u);
     const AreaCentroid got = area_centroid(region);
-    worst_corner = std::max({worst_corner, farthest_from(region, clip), farthest_from(clip, region)});
+    worst_corner =
+        std::max({worst_corner, farthest_from(region, clip), farthest_from(clip, region)});
     worst_area = std::max(worst_area, std::abs(got.area - ref.area));
     worst_centroid = std::max(worst_centroid, std::hypot(got.u - ref.u, got.w - ref.w));
   }
-  std::printf("[ measured ] %d pairs, %d overlapping, %d by the near-rectangle path: corners "
-              "%.2e m, area %.2e m^2, centroid %.2e m\n",
-              trials, overlapping, fast, worst_corner, worst_area, worst_centroid);
+  std::printf(
+      "[ measured ] %d pairs, %d overlapping, %d by the near-rectangle path: corners "
+      "%.2e m, area %.2e m^2, centroid %.2e m\n",
+      trials, overlapping, fast, worst_corner, worst_area, worst_centroid);
   // Coordinates up to 300 m carry a round-off of 6e-14 m, and a corner is a crossing of two
   // lines at least 37 degrees apart: a few times that. The area moves by about the perimeter
   // (up to 26 m) times that, 2e-12 m^2. The centroids, shoelace sums of products of 300 m
@@ -607,8 +612,8 @@ TEST(CommonPlane, NearRectangleRegionIsTheClipsRegion) {
   EXPECT_LT(worst_corner, 1e-9);
   EXPECT_LT(worst_area, 1e-10);
   EXPECT_LT(worst_centroid, 1e-8);
-  EXPECT_GT(fast_overlapping, overlapping / 2);        // the path applies to most
-  EXPECT_LT(fast_overlapping, overlapping - 100);      // and hands many to the clip
+  EXPECT_GT(fast_overlapping, overlapping / 2);    // the path applies to most
+  EXPECT_LT(fast_overlapping, overlapping - 100);  // and hands many to the clip
 }
 
 // In common_plane, the near-rectangle region changes nothing but the round-off of the area and
