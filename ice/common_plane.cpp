@@ -134,15 +134,15 @@ CommonPlaneResult common_plane_triangle(const Vec3& t0, const Vec3& t1, const Ve
   return triangle_kernels(isa, t0, t1, t2, panel, b);
 }
 
-std::vector<std::array<double, 2>> convex_polygon_intersection(
-    std::span<const std::array<double, 2>> a, std::span<const std::array<double, 2>> b,
-    bool near_rectangle_path, bool& used_it, NarrowphaseIsa isa) {
+core::Polygon2 convex_polygon_intersection(std::span<const core::Vec2> a,
+                                           std::span<const core::Vec2> b, bool near_rectangle_path,
+                                           bool& used_it, NarrowphaseIsa isa) {
   require_available(isa);
   if (a.size() > kMaxPolygonIntersectionInput || b.size() > kMaxPolygonIntersectionInput)
     throw core::RunError("convex_polygon_intersection: more than " +
                          std::to_string(kMaxPolygonIntersectionInput) + " points");
   const int na = static_cast<int>(a.size()), nb = static_cast<int>(b.size());
-  std::vector<std::array<double, 2>> out(2 * kMaxPolygonIntersectionInput);
+  core::Polygon2 out(2 * kMaxPolygonIntersectionInput);
   int n = 0;
 #if ICESIM_NARROWPHASE_AVX
   if (isa == NarrowphaseIsa::kAvx)

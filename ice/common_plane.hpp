@@ -9,11 +9,10 @@
 // the two support planes. The contact area is the intersection of the two bodies' sections by the
 // common plane (Hopkins: the bodies' edges clipped against the plane), the contact point its
 // centroid. Everything runs in fixed-capacity stack buffers: no allocation.
-#include <array>
 #include <span>
-#include <vector>
 
 #include "core/convex_polyhedron.hpp"
+#include "core/polygon.hpp"
 #include "core/types.hpp"
 
 namespace icesim::ice {
@@ -71,13 +70,13 @@ CommonPlaneResult common_plane_triangle(const core::Vec3& t0, const core::Vec3& 
                                         const core::PosedPolyhedron& b, NarrowphaseIsa isa);
 
 // The contact region's intersection of two convex polygons on its own, for tests: a and b
-// counter-clockwise (u, w) points, at most kMaxPolygonIntersectionInput each (else
-// core::RunError). With near_rectangle_path, a pair of near-rectangular quads takes the path the
-// contact region takes (used_it says whether it applied); without, always the general clip
-// (Sutherland-Hodgman).
+// counter-clockwise points (u, w) of the plane basis, at most kMaxPolygonIntersectionInput each
+// (else core::RunError). With near_rectangle_path, a pair of near-rectangular quads takes the
+// path the contact region takes (used_it says whether it applied); without, always the general
+// clip (Sutherland-Hodgman).
 inline constexpr int kMaxPolygonIntersectionInput = core::kMaxPolyVertices + core::kMaxPolyEdges;
-std::vector<std::array<double, 2>> convex_polygon_intersection(
-    std::span<const std::array<double, 2>> a, std::span<const std::array<double, 2>> b,
-    bool near_rectangle_path, bool& used_it, NarrowphaseIsa isa);
+core::Polygon2 convex_polygon_intersection(std::span<const core::Vec2> a,
+                                           std::span<const core::Vec2> b, bool near_rectangle_path,
+                                           bool& used_it, NarrowphaseIsa isa);
 
 }  // namespace icesim::ice

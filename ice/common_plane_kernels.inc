@@ -89,18 +89,20 @@ using Lanes = double __attribute__((vector_size(32)));
 using Lanes = V2;
 #endif
 constexpr int kLaneWidth = sizeof(Lanes) / sizeof(double);
-// Bit l set where lane l of a compare of Lanes is true (its sign bit: movmskpd).
+// Bit l set where lane l of a compare is true (its sign bit: movmskpd): masks of Lanes, and of the
+// near-rectangle region's four lanes (V4, below) in either copy.
 template <typename Mask>
-unsigned lane_bits(Mask m) {
+unsigned lane_bits(const Mask& m) {
+  constexpr int width = sizeof(Mask) / sizeof(double);
 #if ICESIM_KERNELS_AVX
-  return static_cast<unsigned>(_mm256_movemask_pd((__m256d)m));
-#elif defined(__SSE2__)
-  return static_cast<unsigned>(_mm_movemask_pd((__m128d)m));
-#else
-  unsigned bits = 0;
-  for (int l = 0; l < kLaneWidth; ++l) bits |= unsigned{m[l] != 0} << l;
-  return bits;
+  if constexpr (width == 4) return static_cast<unsigned>(_mm256_movemask_pd((__m256d)m));
 #endif
+#if defined(__SSE2__)
+  if constexpr (width == 2) return static_cast<unsigned>(_mm_movemask_pd((__m128d)m));
+#endif
+  unsigned bits = 0;
+  for (int l = 0; l < width; ++l) bits |= unsigned{m[l] != 0} << l;
+  return bits;
 }
 // Square roots lane by lane (correctly rounded, so the same bits as std::sqrt of each lane).
 Lanes lane_sqrt(Lanes v) {
@@ -273,18 +275,8 @@ int clip_convex(const P2* a, int na, const P2* b, int nb, P2* out) {
 // else gives Z's corners counter-clockwise (from the left and low lines' one) in lanes zu, zw.
 // They are line crossings, so they equal the clip's up to round-off (not bit for bit).
 using V4 = double __attribute__((vector_size(32)));
-// Lane masks and lane rotations as macros and references: a function taking or returning V4 by
-// value would have an ABI that depends on the target.
-template <typename Mask>
-unsigned bits4(const Mask& m) {
-#if ICESIM_KERNELS_AVX
-  return static_cast<unsigned>(_mm256_movemask_pd((__m256d)m));
-#else
-  unsigned b = 0;
-  for (int l = 0; l < 4; ++l) b |= unsigned{m[l] != 0} << l;
-  return b;
-#endif
-}
+// Lane rotations as macros, and V4 passed by reference: a function taking or returning V4 by value
+// would have an ABI that depends on the target.
 #define ICESIM_NEXT_LANE(v) (V4{(v)[1], (v)[2], (v)[3], (v)[0]})  // lane k gets lane k + 1
 #define ICESIM_PREV_LANE(v) (V4{(v)[3], (v)[0], (v)[1], (v)[2]})  // lane k gets lane k - 1
 double lane_min(const V4& v) { return std::min(std::min(v[0], v[1]), std::min(v[2], v[3])); }
@@ -299,8 +291,8 @@ bool near_rectangle(const P2* p, V4& u, V4& w) {
   const V4 nu = ICESIM_NEXT_LANE(pu), nw = ICESIM_NEXT_LANE(pw);
   const V4 du = nu - pu, dw = nw - pw;
   const V4 half_u = (du < 0.0 ? -du : du) * 0.5, half_w = (dw < 0.0 ? -dw : dw) * 0.5;
-  const unsigned plus_u = bits4(du > half_w), minus_u = bits4(-du > half_w);
-  const unsigned plus_w = bits4(dw > half_u), minus_w = bits4(-dw > half_u);
+  const unsigned plus_u = lane_bits(du > half_w), minus_u = lane_bits(-du > half_w);
+  const unsigned plus_w = lane_bits(dw > half_u), minus_w = lane_bits(-dw > half_u);
   const bool from_low = ((plus_u & 1) | (plus_w & 2) | (minus_u & 4) | (minus_w & 8)) == 15;
   const bool from_left = ((plus_u & 2) | (plus_w & 4) | (minus_u & 8) | (minus_w & 1)) == 15;
   if (!(from_low | from_left)) return false;
@@ -339,7 +331,7 @@ bool near_rectangles_intersection(const P2* pa, const P2* pb, V4& zu, V4& zw) {
   // a's line inside b's half-plane over the extent: a's half-plane is the tighter; outside: b's.
   const auto a_tighter = (f_lo >= 0.0) & (f_hi >= 0.0);
   const auto b_tighter = (f_lo <= 0.0) & (f_hi <= 0.0);
-  if (bits4(a_tighter | b_tighter) != 15) return false;  // a pair's lines cross within the box
+  if (lane_bits(a_tighter | b_tighter) != 15) return false;  // a pair's lines cross within the box
   const V4 lu = a_tighter ? au : bu, lw = a_tighter ? aw : bw;  // the tighter lines: a point
   const V4 tu = a_tighter ? du : eu, tw = a_tighter ? dw : ew;  // and the direction
   // Corner k: line k - 1 (through p, direction q) crossing line k.
@@ -357,21 +349,23 @@ bool near_rectangles_intersection(const P2* pa, const P2* pb, V4& zu, V4& zw) {
   const V4 turn = (z1u - zu) * (z2w - zw) - (z1w - zw) * (z2u - zu);
   const V4 along = (z1u - zu) * tu + (z1w - zw) * tw;
   const auto in_box = (zu >= ulo) & (zu <= uhi) & (zw >= wlo) & (zw <= whi);
-  return bits4(in_box & (turn > 1e-12 * s * s) & (along > 0.0)) == 15;
+  return lane_bits(in_box & (turn > 1e-12 * s * s) & (along > 0.0)) == 15;
 }
 #undef ICESIM_NEXT_LANE
 #undef ICESIM_PREV_LANE
 
 // The intersection of the two sections (convex, counter-clockwise) into out: by the
-// near-rectangle path where it applies and is allowed (used says whether), else by the clip;
-// returns its size. Inlined: with two callers (the contact region and the tests' entry) clang
-// kept it out of line, which cost 2 % of the contact benchmark's step.
+// near-rectangle path where it applies and is allowed (*used, if given, says whether), else by
+// the clip; returns its size. Inlined: with two callers (the contact region and the tests' entry)
+// clang kept it out of line, which cost 2 % of the contact benchmark's step.
 __attribute__((always_inline)) inline int section_intersection(const P2* pa, int na, const P2* pb,
                                                                int nb, bool near_rectangle_path,
-                                                               P2* out, bool& used) {
+                                                               P2* out, bool* used) {
   V4 zu, zw;
-  used = near_rectangle_path && na == 4 && nb == 4 && near_rectangles_intersection(pa, pb, zu, zw);
-  if (used) {
+  const bool lanes =
+      near_rectangle_path && na == 4 && nb == 4 && near_rectangles_intersection(pa, pb, zu, zw);
+  if (used != nullptr) *used = lanes;
+  if (lanes) {
     for (int k = 0; k < 4; ++k) out[k] = P2{zu[k], zw[k]};
     return 4;
   }
@@ -450,9 +444,7 @@ void contact_region(const P2* pa, int na, const P2* pb, int nb, const Vec3& n, c
                     double top_a_plane, const PosedPolyhedron& b, bool near_rectangle_region,
                     CommonPlaneResult& r) {
   std::array<P2, 2 * kMaxSectionPoints> inter;
-  bool near_rectangles = false;
-  const int ni =
-      section_intersection(pa, na, pb, nb, near_rectangle_region, inter.data(), near_rectangles);
+  const int ni = section_intersection(pa, na, pb, nb, near_rectangle_region, inter.data(), nullptr);
   P2 c{0.0, 0.0};
   double area = ni >= 3 ? polygon_area_centroid(inter.data(), ni, c) : 0.0;
   if (!(area > 0.0)) {
@@ -856,15 +848,14 @@ CommonPlaneResult common_plane_triangle(const Vec3& t0, const Vec3& t1, const Ve
 
 // For tests (common_plane.hpp): at most kMaxSectionPoints points in a and in b (the caller
 // checks); out has room for twice that.
-int convex_polygon_intersection(const std::array<double, 2>* a, int na,
-                                const std::array<double, 2>* b, int nb, std::array<double, 2>* out,
-                                bool near_rectangle_path, bool& used_it) {
+int convex_polygon_intersection(const core::Vec2* a, int na, const core::Vec2* b, int nb,
+                                core::Vec2* out, bool near_rectangle_path, bool& used_it) {
   std::array<P2, kMaxSectionPoints> pa, pb;
   std::array<P2, 2 * kMaxSectionPoints> pi;
-  for (int k = 0; k < na; ++k) pa[k] = P2{a[k][0], a[k][1]};
-  for (int k = 0; k < nb; ++k) pb[k] = P2{b[k][0], b[k][1]};
+  for (int k = 0; k < na; ++k) pa[k] = P2{a[k].x(), a[k].y()};
+  for (int k = 0; k < nb; ++k) pb[k] = P2{b[k].x(), b[k].y()};
   const int n =
-      section_intersection(pa.data(), na, pb.data(), nb, near_rectangle_path, pi.data(), used_it);
-  for (int k = 0; k < n; ++k) out[k] = {pi[k].u, pi[k].w};
+      section_intersection(pa.data(), na, pb.data(), nb, near_rectangle_path, pi.data(), &used_it);
+  for (int k = 0; k < n; ++k) out[k] = core::Vec2(pi[k].u, pi[k].w);
   return n;
 }

@@ -12,6 +12,7 @@
 
 #include "core/convex_polyhedron.hpp"
 #include "core/errors.hpp"
+#include "core/polygon.hpp"
 #include "ice/common_plane.hpp"
 #include "tests/ice/random_shapes.hpp"
 
@@ -485,36 +486,15 @@ TEST(CommonPlane, AvxKernelsEqualTheBaselineBitForBit) {
   EXPECT_GT(panel_contacts, 50);
 }
 
-using Polygon2 = std::vector<std::array<double, 2>>;
-
-// Shoelace area and centroid.
-struct AreaCentroid {
-  double area = 0.0, u = 0.0, w = 0.0;
-};
-AreaCentroid area_centroid(const Polygon2& p) {
-  AreaCentroid r;
-  const size_t n = p.size();
-  for (size_t i = 0; i < n; ++i) {
-    const auto& a = p[i];
-    const auto& b = p[(i + 1) % n];
-    const double c = a[0] * b[1] - b[0] * a[1];
-    r.area += 0.5 * c;
-    r.u += (a[0] + b[0]) * c / 6.0;
-    r.w += (a[1] + b[1]) * c / 6.0;
-  }
-  if (r.area != 0.0) {
-    r.u /= r.area;
-    r.w /= r.area;
-  }
-  return r;
-}
+using core::Polygon2;
+using core::Vec2;
 
 // The largest distance from a point of p to the nearest point of q.
 double farthest_from(const Polygon2& p, const Polygon2& q) {
   double worst = 0.0;
   for (const auto& a : p) {
     double best = 1e300;
-    for (const auto& b : q) best = std::min(best, std::hypot(a[0] - b[0], a[1] - b[1]));
+    for (const auto& b : q) best = std::min(best, (a - b).norm());
     worst = std::max(worst, best);
   }
   return worst;
@@ -529,12 +509,12 @@ Polygon2 near_rectangle(testing::Rng& rng, double cu, double cw, double hu, doub
   Polygon2 p;
   for (const auto& [x, y] :
        {std::pair{-hu, -hw}, std::pair{hu, -hw}, std::pair{hu, hw}, std::pair{-hu, hw}}) {
-    p.push_back({cu + c * x - s * y + rng.uniform(-jitter, jitter),
-                 cw + s * x + c * y + rng.uniform(-jitter, jitter)});
+    p.emplace_back(cu + c * x - s * y + rng.uniform(-jitter, jitter),
+                   cw + s * x + c * y + rng.uniform(-jitter, jitter));
   }
   size_t first = 0;
   for (size_t i = 1; i < 4; ++i) {
-    if (p[i][0] < p[first][0] || (p[i][0] == p[first][0] && p[i][1] < p[first][1])) first = i;
+    if (p[i].x() < p[first].x() || (p[i].x() == p[first].x() && p[i].y() < p[first].y())) first = i;
   }
   if (start >= 0) first = static_cast<size_t>(start);
   std::rotate(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(first), p.end());
@@ -577,28 +557,28 @@ TEST(CommonPlane, NearRectangleRegionIsTheClipsRegion) {
       ASSERT_EQ(used_avx, used) << trial;
       ASSERT_EQ(avx.size(), region.size()) << trial;
       for (size_t i = 0; i < avx.size(); ++i) {
-        ASSERT_EQ(std::bit_cast<std::uint64_t>(avx[i][0]),
-                  std::bit_cast<std::uint64_t>(region[i][0]))
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(avx[i].x()),
+                  std::bit_cast<std::uint64_t>(region[i].x()))
             << trial;
-        ASSERT_EQ(std::bit_cast<std::uint64_t>(avx[i][1]),
-                  std::bit_cast<std::uint64_t>(region[i][1]))
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(avx[i].y()),
+                  std::bit_cast<std::uint64_t>(region[i].y()))
             << trial;
       }
     }
     ++trials;
-    const AreaCentroid ref = area_centroid(clip);
-    const bool overlaps = clip.size() >= 3 && ref.area > 1e-6;
+    const double ref_area = clip.size() >= 3 ? core::signed_area(clip) : 0.0;
+    const bool overlaps = ref_area > 1e-6;
     overlapping += overlaps ? 1 : 0;
     fast += used ? 1 : 0;
     if (!used) continue;
     ASSERT_TRUE(overlaps) << trial;  // the path takes only proper regions
     ++fast_overlapping;
     ASSERT_EQ(region.size(), 4u);
-    const AreaCentroid got = area_centroid(region);
     worst_corner =
         std::max({worst_corner, farthest_from(region, clip), farthest_from(clip, region)});
-    worst_area = std::max(worst_area, std::abs(got.area - ref.area));
-    worst_centroid = std::max(worst_centroid, std::hypot(got.u - ref.u, got.w - ref.w));
+    worst_area = std::max(worst_area, std::abs(core::signed_area(region) - ref_area));
+    worst_centroid =
+        std::max(worst_centroid, (core::centroid(region) - core::centroid(clip)).norm());
   }
   std::printf(
       "[ measured ] %d pairs, %d overlapping, %d by the near-rectangle path: corners "
@@ -606,12 +586,12 @@ TEST(CommonPlane, NearRectangleRegionIsTheClipsRegion) {
       trials, overlapping, fast, worst_corner, worst_area, worst_centroid);
   // Coordinates up to 300 m carry a round-off of 6e-14 m, and a corner is a crossing of two
   // lines at least 37 degrees apart: a few times that. The area moves by about the perimeter
-  // (up to 26 m) times that, 2e-12 m^2. The centroids, shoelace sums of products of 300 m
-  // coordinates divided by areas down to 1e-6 m^2, carry their own round-off of up to about
-  // 1e-9 m (7e-10 measured). 1e-9 m, 1e-10 m^2 and 1e-8 m are far below any contact's scale.
+  // (up to 26 m) times that, 2e-12 m^2, and the centroid by about the corners' round-off.
+  // 1e-9 m, 1e-10 m^2 and 1e-9 m leave 50 to 10^4 times the measured values (5.7e-14 m,
+  // 5.3e-14 m^2, 6.2e-14 m) and are far below any contact's scale.
   EXPECT_LT(worst_corner, 1e-9);
   EXPECT_LT(worst_area, 1e-10);
-  EXPECT_LT(worst_centroid, 1e-8);
+  EXPECT_LT(worst_centroid, 1e-9);
   EXPECT_GT(fast_overlapping, overlapping / 2);    // the path applies to most
   EXPECT_LT(fast_overlapping, overlapping - 100);  // and hands many to the clip
 }
