@@ -839,7 +839,8 @@ CommonPlaneResult common_plane_triangle(const Vec3& t0, const Vec3& t1, const Ve
   std::array<P2, core::kMaxPolyEdges + 1> pb;
   std::array<double, core::kMaxPolyVertices> sb;
   support_values(b, n, sb.data());
-  // B's cross-section by the common plane, clipped to the triangle.
+  // B's cross-section by the common plane, clipped to the triangle (never a near-rectangle pair:
+  // the triangle is no quad).
   const int nb = plane_section(b, sb.data(), r.plane_offset_m, u, w, pb.data());
   contact_region(tri.data(), 3, pb.data(), nb, n, u, w, b.centre, nullptr, ha, b, false, r);
   r.in_contact = r.area_m2 > 0.0;
