@@ -487,7 +487,6 @@ TEST(CommonPlane, AvxKernelsEqualTheBaselineBitForBit) {
 }
 
 using core::Polygon2;
-using core::Vec2;
 
 // The largest distance from a point of p to the nearest point of q.
 double farthest_from(const Polygon2& p, const Polygon2& q) {
